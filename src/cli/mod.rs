@@ -1,0 +1,73 @@
+//! Command-line front end: argument parsing and the subcommands. Each
+//! subcommand validates everything before it writes anything.
+
+mod bench;
+mod run;
+mod sweep;
+mod table;
+
+use clap::{Parser, Subcommand};
+use std::ffi::OsString;
+
+/// ringlab: piston compression ring tribodynamics.
+#[derive(Debug, Parser)]
+#[command(name = "ringlab", version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Runs one case and writes DIR/cycle.csv and DIR/summary.json.
+    Run(run::RunArgs),
+    /// Runs a set of cases varying preset keys; one summary row per case.
+    Sweep(sweep::SweepArgs),
+    /// Times the solver: one Reynolds solve and whole cycles.
+    Bench(bench::BenchArgs),
+}
+
+/// Parses the arguments and runs the command.
+pub fn run_cli<I, T>(args: I) -> anyhow::Result<()>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<OsString> + Clone,
+{
+    let cli = match Cli::try_parse_from(args) {
+        Ok(c) => c,
+        Err(e) => {
+            // --help and --version are not errors.
+            if matches!(e.kind(), clap::error::ErrorKind::DisplayHelp | clap::error::ErrorKind::DisplayVersion) {
+                print!("{e}");
+                return Ok(());
+            }
+            return Err(anyhow::anyhow!("{}", e.render().to_string().trim_end()));
+        }
+    };
+    match cli.command {
+        Some(Command::Run(a)) => run::run(&a),
+        Some(Command::Sweep(a)) => sweep::sweep(&a),
+        Some(Command::Bench(a)) => bench::bench(&a),
+        None => {
+            println!("ringlab: give a command (run, sweep, bench); see `ringlab --help`.");
+            println!("Example: ringlab run presets/crf450r_motored.toml");
+            Ok(())
+        }
+    }
+}
+
+/// Loads a preset with overrides (and an optional model override) into
+/// parameters.
+pub(crate) fn load_params(
+    preset: &str,
+    model: Option<&str>,
+    sets: &[String],
+) -> anyhow::Result<(crate::preset::LoadedPreset, crate::model::Params)> {
+    let mut all = sets.to_vec();
+    if let Some(m) = model {
+        all.push(format!("model.kind={m}"));
+    }
+    let lp = crate::preset::load_preset(preset, &all)?;
+    let params = crate::preset::to_params(&lp)?;
+    Ok((lp, params))
+}

@@ -1,0 +1,190 @@
+//! `ringlab run`: one case, written to DIR/cycle.csv and DIR/summary.json.
+
+use super::table::{format_table, sig};
+use crate::model::{CycleResult, CycleStepper, FieldCapture, StepStatus};
+use crate::output::{cycle_csv, fields_csv, summary_json, write_atomic};
+use clap::Args;
+use std::path::{Path, PathBuf};
+
+/// Arguments of `ringlab run`.
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// Preset file (TOML).
+    pub preset: String,
+    /// Model: rigid, flexible or blowby (overrides model.kind).
+    #[arg(long)]
+    pub model: Option<String>,
+    /// Override a preset key, e.g. --set engine.speed_rpm=4000 (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub sets: Vec<String>,
+    /// Output directory (default: out/<preset name>-<model>).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Also write DIR/fields.csv at these crank angles (deg, comma-separated), or "all".
+    #[arg(long, value_name = "ANGLES")]
+    pub fields: Option<String>,
+    /// Print nothing but errors.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+fn parse_fields(spec: &str) -> anyhow::Result<FieldCapture> {
+    if spec.trim() == "all" {
+        return Ok(FieldCapture::All);
+    }
+    let mut v = Vec::new();
+    for part in spec.split(',') {
+        let a: f64 = part
+            .trim()
+            .parse()
+            .map_err(|_| anyhow::anyhow!("--fields: '{part}' is not a crank angle in degrees (expected e.g. --fields -30,0,15 or --fields all)"))?;
+        if !(-360.0..360.0).contains(&a) {
+            anyhow::bail!("--fields: {a} is out of range: allowed -360 ≤ crank_deg < 360");
+        }
+        v.push(a);
+    }
+    Ok(FieldCapture::At(v))
+}
+
+/// Runs the stepper to the end, reporting each finished cycle on stderr.
+pub(crate) fn solve_verbose(mut stepper: CycleStepper, quiet: bool) -> anyhow::Result<CycleResult> {
+    loop {
+        match stepper.step()? {
+            StepStatus::Stepped => {}
+            StepStatus::CycleDone { cycle, residual } => {
+                if !quiet {
+                    if residual.is_finite() {
+                        eprintln!("cycle {cycle}: h_m changed by {:.2e} from the previous cycle", residual);
+                    } else {
+                        eprintln!("cycle {cycle}: done (start-up)");
+                    }
+                }
+            }
+            StepStatus::Finished => break,
+        }
+    }
+    stepper
+        .into_result()
+        .ok_or_else(|| anyhow::anyhow!("the solver finished without a result"))
+}
+
+fn stem(preset: &str) -> String {
+    Path::new(preset)
+        .file_stem()
+        .map(|s| s.to_string_lossy().to_string())
+        .unwrap_or_else(|| "run".into())
+}
+
+/// Writes files into `dir` atomically; on a failure removes what this call wrote.
+pub(crate) fn write_outputs(dir: &Path, files: &[(&str, String)]) -> anyhow::Result<()> {
+    std::fs::create_dir_all(dir).map_err(|e| anyhow::anyhow!("{}: cannot create the output directory: {e}", dir.display()))?;
+    let mut written = Vec::new();
+    for (name, text) in files {
+        let path = dir.join(name);
+        if let Err(e) = write_atomic(&path, text.as_bytes()) {
+            for p in &written {
+                let _ = std::fs::remove_file(p);
+            }
+            anyhow::bail!("{}: cannot write: {e}", path.display());
+        }
+        written.push(path);
+    }
+    Ok(())
+}
+
+/// `ringlab run`.
+pub fn run(a: &RunArgs) -> anyhow::Result<()> {
+    let capture = a.fields.as_deref().map(parse_fields).transpose()?;
+    let (_lp, params) = super::load_params(&a.preset, a.model.as_deref(), &a.sets)?;
+    let model = params.model;
+    let dir = a
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("out").join(format!("{}-{}", stem(&a.preset), model.as_str())));
+    let mut stepper = CycleStepper::new(params.clone())?;
+    if let Some(c) = capture.clone() {
+        stepper.set_field_capture(c);
+    }
+    let t0 = std::time::Instant::now();
+    let mut result = solve_verbose(stepper, a.quiet)?;
+    result.summary.wall_time_s = t0.elapsed().as_secs_f64();
+    let mut files = vec![
+        ("cycle.csv", cycle_csv(&result, model)),
+        ("summary.json", summary_json(&result.summary)),
+    ];
+    if capture.is_some() {
+        files.push(("fields.csv", fields_csv(&result)));
+    }
+    write_outputs(&dir, &files)?;
+    if !a.quiet {
+        print_report(&result, &params);
+        println!("wrote {}", files.iter().map(|(n, _)| dir.join(n).display().to_string()).collect::<Vec<_>>().join(", "));
+    }
+    Ok(())
+}
+
+fn print_report(r: &CycleResult, p: &crate::model::Params) {
+    let s = &r.summary;
+    println!(
+        "ringlab run: model {}, {} rpm, p_e = {:.3} MPa, {} steps/cycle, {} nodes across the face",
+        s.model,
+        s.speed_rpm,
+        p.ring.elastic_pressure_pa / 1e6,
+        s.steps_per_cycle,
+        p.numerics.nodes_x
+    );
+    let header: Vec<String> = ["crank_deg", "p_chamber_bar", "U_m_s", "h_min_um", "lambda", "W_asp_N", "f_total_N", "P_fric_W"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    let every = (30.0 / p.numerics.crank_step_deg).round().max(1.0) as usize;
+    let rows: Vec<Vec<String>> = r
+        .frames
+        .iter()
+        .step_by(every)
+        .map(|f| {
+            vec![
+                format!("{:.0}", f.crank_deg),
+                sig(f.p_chamber_pa / 1e5, 3),
+                format!("{:.2}", f.sliding_velocity_m_s),
+                sig(f.h_min_m * 1e6, 3),
+                sig(f.lambda_min, 3),
+                sig(f.w_asperity_n, 3),
+                format!("{:.3}", f.friction_total_n),
+                sig(f.power_friction_w, 3),
+            ]
+        })
+        .collect();
+    print!("{}", format_table(&header, &rows));
+    println!(
+        "mean friction power {} W (viscous {} W, boundary {} W = {:.0} %), energy {} J/cycle, FMEP {} kPa",
+        sig(s.mean_power_friction_W, 4),
+        sig(s.mean_power_viscous_W, 4),
+        sig(s.mean_power_boundary_W, 4),
+        100.0 * s.boundary_share,
+        sig(s.energy_friction_J, 4),
+        sig(s.fmep_friction_kPa, 3)
+    );
+    println!(
+        "min film {} µm (λ = {}) at {:.0}°; mixed (λ < 3) over {:.0} % of the cycle",
+        sig(s.min_h_um, 3),
+        sig(s.min_lambda, 3),
+        s.min_h_crank_deg,
+        100.0 * s.fraction_mixed
+    );
+    println!(
+        "mean |friction|: −45…45° {} N, −45…0° {} N, 0…45° {} N",
+        sig(s.mean_abs_friction_m45_45_N, 4),
+        sig(s.mean_abs_friction_m45_0_N, 4),
+        sig(s.mean_abs_friction_0_45_N, 4)
+    );
+    println!(
+        "{} cycles ({}periodic, residual {:.2e}), {} steps, {:.1} force-balance iterations per step, {:.3} s",
+        s.cycles,
+        if s.periodic { "" } else { "NOT " },
+        s.periodicity_residual,
+        s.steps,
+        s.mean_balance_iterations,
+        s.wall_time_s
+    );
+}

@@ -1,0 +1,91 @@
+//! Safeguarded Newton iteration for a monotone scalar residual: the radial
+//! force balance R(h) = F_applied − w_h(h) − w_a(h) + m' ḧ(h), which rises
+//! monotonically with the clearance h (PHYSICS.md §7).
+//!
+//! Newton steps are taken while they stay inside the bracket found so far
+//! and change h by at most a factor 10; otherwise the bracket is bisected
+//! geometrically (h spans orders of magnitude), or expanded ×4 / ÷4 while
+//! only one side is known.
+
+/// Outcome of a converged solve.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Root {
+    /// The root (m).
+    pub h: f64,
+    /// Residual evaluations used.
+    pub iterations: u32,
+}
+
+/// Why a solve failed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RootFailure {
+    /// The residual evaluation failed.
+    Evaluation(String),
+    /// No sign change was found between the bounds.
+    NoBracket { h_lo: f64, h_hi: f64, r_lo: f64, r_hi: f64 },
+    /// The iteration limit was reached.
+    NotConverged { h: f64, residual: f64 },
+}
+
+/// Smallest and largest clearances searched (m).
+pub const H_MIN_M: f64 = 1e-10;
+/// Largest clearance searched (m).
+pub const H_MAX_M: f64 = 1e-3;
+const MAX_ITER: u32 = 100;
+
+/// Finds h with |R(h)| ≤ `tol`; `eval` returns (R, dR/dh).
+pub fn solve_monotone<F>(h0: f64, tol: f64, mut eval: F) -> Result<Root, RootFailure>
+where
+    F: FnMut(f64) -> Result<(f64, f64), String>,
+{
+    let mut lo: Option<(f64, f64)> = None;
+    let mut hi: Option<(f64, f64)> = None;
+    let mut h = h0.clamp(H_MIN_M, H_MAX_M);
+    for it in 1..=MAX_ITER {
+        let (r, dr) = eval(h).map_err(RootFailure::Evaluation)?;
+        if !r.is_finite() {
+            return Err(RootFailure::Evaluation(format!("non-finite residual at h = {h:e} m")));
+        }
+        if r.abs() <= tol {
+            return Ok(Root { h, iterations: it });
+        }
+        if r < 0.0 {
+            lo = Some((h, r));
+        } else {
+            hi = Some((h, r));
+        }
+        let newton = if dr > 0.0 && dr.is_finite() {
+            Some(h - r / dr)
+        } else {
+            None
+        };
+        let inside = |x: f64| {
+            x > 0.0
+                && lo.is_none_or(|(l, _)| x > l)
+                && hi.is_none_or(|(u, _)| x < u)
+                && x < 10.0 * h
+                && x > 0.1 * h
+        };
+        h = match (newton, lo, hi) {
+            (Some(x), _, _) if inside(x) => x,
+            (_, Some((l, _)), Some((u, _))) => (l * u).sqrt(),
+            (_, Some(_), None) => 4.0 * h,
+            (_, None, Some(_)) => 0.25 * h,
+            (_, None, None) => h,
+        };
+        if let (Some((l, _)), Some((u, _))) = (lo, hi) {
+            if (u - l) <= 1e-14 * u {
+                return Ok(Root { h: 0.5 * (l + u), iterations: it });
+            }
+        }
+        if h > H_MAX_M || h < H_MIN_M {
+            return Err(RootFailure::NoBracket {
+                h_lo: lo.map_or(H_MIN_M, |v| v.0),
+                h_hi: hi.map_or(H_MAX_M, |v| v.0),
+                r_lo: lo.map_or(f64::NAN, |v| v.1),
+                r_hi: hi.map_or(f64::NAN, |v| v.1),
+            });
+        }
+    }
+    Err(RootFailure::NotConverged { h, residual: f64::NAN })
+}

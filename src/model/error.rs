@@ -1,0 +1,31 @@
+//! Typed errors of the cycle solver.
+
+use crate::physics::reynolds::FilmError;
+use thiserror::Error;
+
+/// A failure while stepping the engine cycle.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum SolveError {
+    /// The film solve failed.
+    #[error("film solve failed at crank angle {crank_deg:.2}°: {source}")]
+    Film {
+        crank_deg: f64,
+        #[source]
+        source: FilmError,
+    },
+    /// The radial force balance found no root or did not converge.
+    #[error("radial force balance did not converge at crank angle {crank_deg:.2}°: {reason}")]
+    Balance { crank_deg: f64, reason: String },
+    /// The ring–film coupling did not converge.
+    #[error("film–ring coupling did not converge at crank angle {crank_deg:.2}°: {reason}")]
+    Coupling { crank_deg: f64, reason: String },
+    /// The gas network failed.
+    #[error("gas network failed at crank angle {crank_deg:.2}°: {reason}")]
+    Gas { crank_deg: f64, reason: String },
+    /// The ring model could not be built.
+    #[error("ring model: {0}")]
+    Ring(String),
+    /// The run was cancelled.
+    #[error("cancelled")]
+    Cancelled,
+}

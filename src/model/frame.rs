@@ -1,0 +1,116 @@
+//! One crank-angle step of results, and the fields kept for animation.
+
+/// Per-step results of the whole ring (forces × the bore circumference).
+/// Values a model does not compute are NaN.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Frame {
+    /// Crank angle φ (deg), 0 at firing TDC.
+    pub crank_deg: f64,
+    /// Time since the start of the cycle (s).
+    pub time_s: f64,
+    /// Piston displacement from TDC s (m).
+    pub piston_displacement_m: f64,
+    /// Piston velocity ds/dt (m/s), positive towards BDC.
+    pub piston_velocity_m_s: f64,
+    /// Sliding velocity of the liner relative to the ring U = −ds/dt (m/s).
+    pub sliding_velocity_m_s: f64,
+    /// Chamber pressure (Pa).
+    pub p_chamber_pa: f64,
+    /// Pressure at the face's top edge (Pa).
+    pub p_top_pa: f64,
+    /// Pressure behind the ring (Pa).
+    pub p_back_pa: f64,
+    /// Pressure at the face's bottom edge (Pa).
+    pub p_bottom_pa: f64,
+    /// Film (liner) temperature (K).
+    pub liner_temp_k: f64,
+    /// Minimum clearance of the undeformed ring h_m (m).
+    pub h_m_m: f64,
+    /// Smallest film over the face and circumference (m).
+    pub h_min_m: f64,
+    /// Smallest film ratio λ = h/σ (−).
+    pub lambda_min: f64,
+    /// Hydrodynamic load of the whole ring W_h (N).
+    pub w_hydro_n: f64,
+    /// Asperity load W_a (N).
+    pub w_asperity_n: f64,
+    /// Applied (elastic + gas) load (p_e + P_back) b πB (N).
+    pub load_applied_n: f64,
+    /// Viscous friction (N, signed along x, positive towards the crankcase).
+    pub friction_viscous_n: f64,
+    /// Boundary friction (N, signed).
+    pub friction_boundary_n: f64,
+    /// Total friction (N, signed).
+    pub friction_total_n: f64,
+    /// Friction power loss |f_t U| (W).
+    pub power_friction_w: f64,
+    /// Viscous share |f_v U| (W).
+    pub power_viscous_w: f64,
+    /// Boundary share |f_b U| (W).
+    pub power_boundary_w: f64,
+    /// Largest film pressure (Pa).
+    pub p_max_film_pa: f64,
+    /// Force-balance iterations used at this step.
+    pub balance_iterations: u32,
+    /// Ring strain energy (J), flexible models.
+    pub ring_strain_energy_j: f64,
+    /// Ring deflection Δ at the station of the smallest film (m), flexible models.
+    pub deflection_at_hmin_m: f64,
+    /// Largest |Δ| around the ring (m), flexible models.
+    pub deflection_max_m: f64,
+    /// Film–ring coupling iterations, flexible models.
+    pub coupling_iterations: u32,
+}
+
+impl Frame {
+    /// A frame with every value NaN (or zero for counters).
+    pub fn empty(crank_deg: f64) -> Self {
+        let nan = f64::NAN;
+        Self {
+            crank_deg,
+            time_s: nan,
+            piston_displacement_m: nan,
+            piston_velocity_m_s: nan,
+            sliding_velocity_m_s: nan,
+            p_chamber_pa: nan,
+            p_top_pa: nan,
+            p_back_pa: nan,
+            p_bottom_pa: nan,
+            liner_temp_k: nan,
+            h_m_m: nan,
+            h_min_m: nan,
+            lambda_min: nan,
+            w_hydro_n: nan,
+            w_asperity_n: nan,
+            load_applied_n: nan,
+            friction_viscous_n: nan,
+            friction_boundary_n: nan,
+            friction_total_n: nan,
+            power_friction_w: nan,
+            power_viscous_w: nan,
+            power_boundary_w: nan,
+            p_max_film_pa: nan,
+            balance_iterations: 0,
+            ring_strain_energy_j: nan,
+            deflection_at_hmin_m: nan,
+            deflection_max_m: nan,
+            coupling_iterations: 0,
+        }
+    }
+}
+
+/// Film and pressure fields at one step: `h[j * nodes_x + i]` at station j,
+/// face node i (row-major by station).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldFrame {
+    /// Crank angle (deg).
+    pub crank_deg: f64,
+    /// Film thickness (m).
+    pub h_m: Vec<f32>,
+    /// Film pressure (Pa).
+    pub p_pa: Vec<f32>,
+    /// Cavitated nodes.
+    pub cavitated: Vec<bool>,
+    /// Ring deflection Δ at the stations (m).
+    pub deflection_m: Vec<f32>,
+}

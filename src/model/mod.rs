@@ -1,0 +1,18 @@
+//! The cycle solver: parameters, the three ring models and the resumable
+//! stepper that drives them over the engine cycle.
+
+pub mod balance;
+pub mod error;
+pub mod frame;
+pub mod history;
+pub mod params;
+pub mod rigid;
+pub mod step_context;
+pub mod stepper;
+pub mod summary;
+
+pub use error::SolveError;
+pub use frame::{FieldFrame, Frame};
+pub use params::{ModelKind, Params};
+pub use stepper::{solve, CycleResult, CycleStepper, FieldCapture, Progress, StepStatus};
+pub use summary::Summary;

@@ -1,0 +1,203 @@
+//! Validated model parameters, SI throughout. Built from a preset (see
+//! `crate::preset`), read by the cycle stepper.
+
+use crate::physics::asperity::{AsperityModel, GtFunctions};
+use crate::physics::conjunction::BoundaryFriction;
+use crate::physics::cylinder_pressure::{Cylinder, CylinderPressure};
+use crate::physics::face_profile::FaceProfile;
+use crate::physics::kinematics::Kinematics;
+use crate::physics::liner_temperature::LinerTemperature;
+use crate::physics::lubricant::Lubricant;
+
+/// Which of the seed's three models runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ModelKind {
+    /// (i) rigid ring, chamber pressure behind it.
+    #[default]
+    Rigid,
+    /// (ii) flexible ring, chamber pressure behind it.
+    Flexible,
+    /// (iii) flexible ring with the gas blow-by network.
+    Blowby,
+}
+
+impl ModelKind {
+    /// The preset spelling.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Rigid => "rigid",
+            Self::Flexible => "flexible",
+            Self::Blowby => "blowby",
+        }
+    }
+
+    /// Parses the preset spelling.
+    pub fn parse(s: &str) -> Option<Self> {
+        match s {
+            "rigid" => Some(Self::Rigid),
+            "flexible" => Some(Self::Flexible),
+            "blowby" => Some(Self::Blowby),
+            _ => None,
+        }
+    }
+}
+
+/// Engine geometry and speed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EngineParams {
+    /// Bore B (m).
+    pub bore_m: f64,
+    /// Stroke (m).
+    pub stroke_m: f64,
+    /// Connecting-rod length (m).
+    pub conrod_m: f64,
+    /// Crank speed (rpm).
+    pub speed_rpm: f64,
+    /// Compression ratio (−).
+    pub compression_ratio: f64,
+}
+
+impl EngineParams {
+    /// Slider–crank kinematics.
+    pub fn kinematics(&self) -> Kinematics {
+        Kinematics::new(self.stroke_m, self.conrod_m, self.speed_rpm)
+    }
+
+    /// Cylinder geometry.
+    pub fn cylinder(&self) -> Cylinder {
+        Cylinder {
+            bore_m: self.bore_m,
+            compression_ratio: self.compression_ratio,
+            kinematics: self.kinematics(),
+        }
+    }
+}
+
+/// The compression ring.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RingParams {
+    /// Face width b (axial height) (m).
+    pub face_width_m: f64,
+    /// Radial thickness d (m).
+    pub radial_thickness_m: f64,
+    /// Free end gap (m).
+    pub free_gap_m: f64,
+    /// Closed (installed) end gap (m).
+    pub closed_gap_m: f64,
+    /// Face profile h_s(x).
+    pub profile: FaceProfile,
+    /// Young's modulus E2 (Pa).
+    pub youngs_modulus_pa: f64,
+    /// Poisson's ratio ν2 (−).
+    pub poisson: f64,
+    /// Density ρ2 (kg/m³).
+    pub density_kg_m3: f64,
+    /// Elastic (tension) pressure p_e (Pa): from the gaps, or set directly.
+    pub elastic_pressure_pa: f64,
+}
+
+impl RingParams {
+    /// Centroid radius R2 = B/2 − d/2 (m).
+    pub fn centroid_radius_m(&self, bore_m: f64) -> f64 {
+        0.5 * bore_m - 0.5 * self.radial_thickness_m
+    }
+
+    /// Mass per unit circumferential length m' = ρ2 b d (kg/m).
+    pub fn mass_per_length_kg_m(&self) -> f64 {
+        self.density_kg_m3 * self.face_width_m * self.radial_thickness_m
+    }
+}
+
+/// Cavitation treatment of the film.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum CavitationModel {
+    /// Swift–Stieber (Reynolds) exit condition, as a complementarity problem.
+    #[default]
+    SwiftStieber,
+}
+
+/// Numerical controls.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NumericsParams {
+    /// Crank-angle step (deg); 720 must be an integer multiple of it.
+    pub crank_step_deg: f64,
+    /// Nodes across the face.
+    pub nodes_x: usize,
+    /// Circumferential stations (flexible ring).
+    pub nodes_theta: usize,
+    /// Largest number of engine cycles.
+    pub max_cycles: usize,
+    /// Periodicity tolerance on h_m between cycles (relative).
+    pub periodicity_tol: f64,
+    /// Force-balance tolerance (relative to the applied load).
+    pub balance_tol: f64,
+}
+
+/// Every input of the model, validated, SI.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Params {
+    /// Engine geometry and speed.
+    pub engine: EngineParams,
+    /// Ring geometry and material.
+    pub ring: RingParams,
+    /// Liner Young's modulus E1 (Pa).
+    pub liner_youngs_modulus_pa: f64,
+    /// Liner Poisson's ratio ν1 (−).
+    pub liner_poisson: f64,
+    /// Lubricant rheology at its reference state.
+    pub lubricant: Lubricant,
+    /// Piezo-viscous, compressible film (false: isoviscous, incompressible).
+    pub piezo_viscous: bool,
+    /// Cavitation pressure (Pa, absolute).
+    pub cavitation_pressure_pa: f64,
+    /// Cavitation model.
+    pub cavitation: CavitationModel,
+    /// Liner temperature along the stroke.
+    pub liner_temperature: LinerTemperature,
+    /// Composite RMS roughness σ (m).
+    pub sigma_m: f64,
+    /// Roughness parameter ξκσ (−).
+    pub xi_kappa_sigma: f64,
+    /// Slope parameter σ/κ (−).
+    pub sigma_over_kappa: f64,
+    /// Greenwood–Tripp function choice.
+    pub gt_functions: GtFunctions,
+    /// Boundary friction constants.
+    pub boundary: BoundaryFriction,
+    /// Chamber pressure trace.
+    pub chamber_pressure: CylinderPressure,
+    /// Crankcase pressure (Pa).
+    pub crankcase_pressure_pa: f64,
+    /// Numerical controls.
+    pub numerics: NumericsParams,
+    /// Which model runs.
+    pub model: ModelKind,
+}
+
+impl Params {
+    /// The Greenwood–Tripp model of the surfaces.
+    pub fn asperity_model(&self) -> AsperityModel {
+        AsperityModel {
+            sigma_m: self.sigma_m,
+            xi_kappa_sigma: self.xi_kappa_sigma,
+            sigma_over_kappa: self.sigma_over_kappa,
+            composite_modulus_pa: AsperityModel::composite_modulus(
+                self.liner_youngs_modulus_pa,
+                self.liner_poisson,
+                self.ring.youngs_modulus_pa,
+                self.ring.poisson,
+            ),
+            functions: self.gt_functions,
+        }
+    }
+
+    /// Bore circumference πB (m): whole-ring values are per-length values × this.
+    pub fn circumference_m(&self) -> f64 {
+        std::f64::consts::PI * self.engine.bore_m
+    }
+
+    /// Crank steps per 720° cycle.
+    pub fn steps_per_cycle(&self) -> usize {
+        (720.0 / self.numerics.crank_step_deg).round() as usize
+    }
+}

@@ -1,0 +1,172 @@
+//! Model (i): the rigid ring (PHYSICS.md §7).
+//!
+//! Per unit circumferential length, outward positive:
+//!
+//! ```text
+//! m' d²(−h_m)/dt² = (p_e + P_back) b − w_h − w_a
+//! ```
+//!
+//! solved for h_m at every step with the squeeze (BDF2) and inertia
+//! discretised implicitly (see `history`), by the safeguarded Newton
+//! iteration of `balance` on R(h) = (p_e + P_back) b − w_h − w_a + m' ḧ, to
+//! |R| ≤ tol · max(applied, w_h + w_a).
+
+use super::balance::{solve_monotone, RootFailure};
+use super::error::SolveError;
+use super::frame::Frame;
+use super::history::History;
+use super::params::Params;
+use super::step_context::StepContext;
+use crate::physics::conjunction::{Conjunction, StationLoads, StationState};
+
+/// Initial guess of the clearance before any history exists (m).
+pub const INITIAL_CLEARANCE_M: f64 = 2e-6;
+
+/// Boundary pressures and the applied load of one step.
+#[derive(Debug, Clone, Copy)]
+pub struct Boundary {
+    /// Top-edge pressure (Pa).
+    pub p_top_pa: f64,
+    /// Bottom-edge pressure (Pa).
+    pub p_bot_pa: f64,
+    /// Pressure behind the ring (Pa).
+    pub p_back_pa: f64,
+}
+
+/// The rigid ring's state between steps.
+#[derive(Debug, Clone)]
+pub struct RigidRing {
+    conj: Conjunction,
+    history: History,
+    b_m: f64,
+    p_e: f64,
+    m_per_len: f64,
+    p_cav: f64,
+    piezo: bool,
+    tol: f64,
+    sigma: f64,
+    circ: f64,
+}
+
+impl RigidRing {
+    /// A rigid ring for these parameters.
+    pub fn new(p: &Params) -> Self {
+        let conj = Conjunction::new(
+            p.numerics.nodes_x,
+            p.ring.face_width_m,
+            &p.ring.profile,
+            p.asperity_model(),
+            p.boundary,
+        );
+        Self {
+            conj,
+            history: History::default(),
+            b_m: p.ring.face_width_m,
+            p_e: p.ring.elastic_pressure_pa,
+            m_per_len: p.ring.mass_per_length_kg_m(),
+            p_cav: p.cavitation_pressure_pa,
+            piezo: p.piezo_viscous,
+            tol: p.numerics.balance_tol,
+            sigma: p.sigma_m,
+            circ: p.circumference_m(),
+        }
+    }
+
+    /// The conjunction (fields of the last step).
+    pub fn conjunction(&self) -> &Conjunction {
+        &self.conj
+    }
+
+    /// The clearance history.
+    pub fn history(&self) -> &History {
+        &self.history
+    }
+
+    /// Advances one step; returns the frame's ring values.
+    pub fn step(&mut self, ctx: &StepContext, bc: &Boundary, frame: &mut Frame) -> Result<StationLoads, SolveError> {
+        // Before any history the film is started from a guessed clearance at
+        // rest, so that the squeeze term exists (the cycle starts at a TDC,
+        // where U = 0 and a steady film carries no load).
+        if self.history.h1.is_none() {
+            self.history.push(INITIAL_CLEARANCE_M);
+        }
+        let rates = self.history.rates(ctx.dt_s);
+        let applied = (self.p_e + bc.p_back_pa) * self.b_m;
+        let h0 = self.history.predict().unwrap_or(INITIAL_CLEARANCE_M);
+        let mut last: Option<StationLoads> = None;
+        let mut last_err: Option<crate::physics::reynolds::FilmError> = None;
+        let conj = &mut self.conj;
+        let (m, piezo, p_cav, tol) = (self.m_per_len, self.piezo, self.p_cav, self.tol);
+        let root = solve_monotone(h0, 0.0, |h| {
+            let st = StationState {
+                clearance_m: h,
+                squeeze_m_s: rates.velocity(h),
+                dsqueeze_dclearance_1_s: rates.a,
+                sliding_m_s: ctx.sliding_m_s,
+                p_top_pa: bc.p_top_pa,
+                p_bot_pa: bc.p_bot_pa,
+                p_cav_pa: p_cav,
+                rheology: ctx.rheology,
+                piezo,
+            };
+            match conj.evaluate(&st) {
+                Ok(l) => {
+                    let r = applied - l.w_hydro - l.w_asperity + m * rates.acceleration(h);
+                    let dr = -l.dw_hydro - l.dw_asperity + m * rates.c;
+                    let scale = applied.abs().max(l.w_hydro.abs() + l.w_asperity.abs());
+                    last = Some(l);
+                    // Report a converged residual as exactly zero.
+                    if r.abs() <= tol * scale {
+                        Ok((0.0, dr))
+                    } else {
+                        Ok((r, dr))
+                    }
+                }
+                Err(e) => {
+                    last_err = Some(e.clone());
+                    Err(e.to_string())
+                }
+            }
+        })
+        .map_err(|f| match (f, last_err.take()) {
+            (RootFailure::Evaluation(_), Some(source)) => SolveError::Film {
+                crank_deg: ctx.crank_deg,
+                source,
+            },
+            (f, _) => SolveError::Balance {
+                crank_deg: ctx.crank_deg,
+                reason: describe(&f),
+            },
+        })?;
+        let loads = last.ok_or(SolveError::Balance {
+            crank_deg: ctx.crank_deg,
+            reason: "no evaluation".into(),
+        })?;
+        self.history.push(root.h);
+        let c = self.circ;
+        frame.h_m_m = root.h;
+        frame.h_min_m = loads.h_min_m;
+        frame.lambda_min = loads.h_min_m / self.sigma;
+        frame.w_hydro_n = loads.w_hydro * c;
+        frame.w_asperity_n = loads.w_asperity * c;
+        frame.load_applied_n = applied * c;
+        frame.friction_viscous_n = loads.friction_viscous * c;
+        frame.friction_boundary_n = loads.friction_boundary * c;
+        frame.p_max_film_pa = loads.film.p_max_pa;
+        frame.balance_iterations = root.iterations;
+        Ok(loads)
+    }
+}
+
+fn describe(f: &RootFailure) -> String {
+    match f {
+        RootFailure::Evaluation(s) => s.clone(),
+        RootFailure::NoBracket { h_lo, h_hi, r_lo, r_hi } => format!(
+            "no clearance between {:.3e} m and {:.3e} m balances the load (residuals {:.3e} and {:.3e} N/m)",
+            h_lo, h_hi, r_lo, r_hi
+        ),
+        RootFailure::NotConverged { h, residual } => {
+            format!("iteration limit reached at h = {h:.3e} m (residual {residual:.3e} N/m)")
+        }
+    }
+}

@@ -1,0 +1,332 @@
+//! The resumable cycle stepper: one crank-angle step per call, so that the
+//! command line, a GUI's background thread and a web build's time slicer
+//! all drive the same solver, show progress and can stop between steps.
+//!
+//! Each step: kinematics → chamber pressure → liner temperature →
+//! ring–film balance → friction and power. Cycles φ ∈ [−360°, 360°) repeat
+//! until h_m over a cycle changes by less than the periodicity tolerance
+//! from the previous cycle, or the cycle limit is reached; the last complete
+//! cycle is the result.
+
+use super::error::SolveError;
+use super::frame::{FieldFrame, Frame};
+use super::params::{ModelKind, Params};
+use super::rigid::{Boundary, RigidRing};
+use super::step_context::StepContext;
+use super::summary::{summarize, Summary, SummaryContext};
+use crate::physics::cylinder_pressure::Cylinder;
+use crate::physics::kinematics::Kinematics;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Which steps keep their h(x, θ), p(x, θ) fields.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub enum FieldCapture {
+    /// None (smallest memory).
+    #[default]
+    None,
+    /// Every step of the cycle.
+    All,
+    /// Only the steps nearest these crank angles (deg).
+    At(Vec<f64>),
+}
+
+/// Where the stepper stands.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Progress {
+    /// Current cycle (1-based).
+    pub cycle: usize,
+    /// Steps done in the current cycle.
+    pub step_in_cycle: usize,
+    /// Steps per cycle.
+    pub steps_per_cycle: usize,
+    /// Cycle limit.
+    pub max_cycles: usize,
+    /// Periodicity residual of the last complete cycle (NaN before the second).
+    pub last_residual: f64,
+    /// Estimated fraction done, assuming periodicity after three cycles.
+    pub fraction: f64,
+}
+
+/// What one call to [`CycleStepper::step`] did.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StepStatus {
+    /// A step inside a cycle.
+    Stepped,
+    /// A cycle completed and another follows.
+    CycleDone { cycle: usize, residual: f64 },
+    /// The run is complete; the result is available.
+    Finished,
+}
+
+/// The complete result of a run: the last cycle.
+#[derive(Debug, Clone)]
+pub struct CycleResult {
+    /// Per-step frames of the last cycle.
+    pub frames: Vec<Frame>,
+    /// Captured fields of the last cycle.
+    pub fields: Vec<FieldFrame>,
+    /// Face node positions x (m).
+    pub nodes_x_m: Vec<f64>,
+    /// Station angles θ (rad); one station (θ = π) for the rigid ring.
+    pub stations_theta_rad: Vec<f64>,
+    /// Cycle summary.
+    pub summary: Summary,
+}
+
+enum RingState {
+    Rigid(Box<RigidRing>),
+}
+
+/// The resumable engine-cycle solver.
+pub struct CycleStepper {
+    params: Params,
+    kin: Kinematics,
+    cylinder: Cylinder,
+    ring: RingState,
+    steps_per_cycle: usize,
+    dt_s: f64,
+    cycle: usize,
+    step: usize,
+    total_steps: usize,
+    frames: Vec<Frame>,
+    fields: Vec<FieldFrame>,
+    prev_h: Vec<f64>,
+    last_residual: f64,
+    capture: FieldCapture,
+    result: Option<CycleResult>,
+}
+
+impl CycleStepper {
+    /// A stepper at the start of the first cycle.
+    pub fn new(params: Params) -> Result<Self, SolveError> {
+        let kin = params.engine.kinematics();
+        let steps_per_cycle = params.steps_per_cycle();
+        let dt_s = params.numerics.crank_step_deg.to_radians() / kin.omega_rad_s;
+        let ring = match params.model {
+            ModelKind::Rigid | ModelKind::Flexible | ModelKind::Blowby => {
+                RingState::Rigid(Box::new(RigidRing::new(&params)))
+            }
+        };
+        Ok(Self {
+            cylinder: params.engine.cylinder(),
+            kin,
+            ring,
+            steps_per_cycle,
+            dt_s,
+            cycle: 1,
+            step: 0,
+            total_steps: 0,
+            frames: Vec::with_capacity(steps_per_cycle),
+            fields: Vec::new(),
+            prev_h: Vec::new(),
+            last_residual: f64::NAN,
+            capture: FieldCapture::None,
+            result: None,
+            params,
+        })
+    }
+
+    /// Chooses which steps keep their fields (before or during a run; applies
+    /// from the next cycle).
+    pub fn set_field_capture(&mut self, capture: FieldCapture) {
+        self.capture = capture;
+    }
+
+    /// The parameters being solved.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// Frames of the cycle in progress.
+    pub fn current_frames(&self) -> &[Frame] {
+        &self.frames
+    }
+
+    /// The result, once finished.
+    pub fn result(&self) -> Option<&CycleResult> {
+        self.result.as_ref()
+    }
+
+    /// Takes the result, once finished.
+    pub fn into_result(self) -> Option<CycleResult> {
+        self.result
+    }
+
+    /// Whether the run is complete.
+    pub fn is_finished(&self) -> bool {
+        self.result.is_some()
+    }
+
+    /// Progress of the run.
+    pub fn progress(&self) -> Progress {
+        let max_cycles = self.params.numerics.max_cycles;
+        let expected = 3.0_f64.min(max_cycles as f64).max(self.cycle as f64);
+        let done = (self.cycle - 1) as f64 + self.step as f64 / self.steps_per_cycle as f64;
+        Progress {
+            cycle: self.cycle,
+            step_in_cycle: self.step,
+            steps_per_cycle: self.steps_per_cycle,
+            max_cycles,
+            last_residual: self.last_residual,
+            fraction: if self.is_finished() { 1.0 } else { (done / expected).min(0.99) },
+        }
+    }
+
+    fn crank_deg(&self, step: usize) -> f64 {
+        -360.0 + step as f64 * self.params.numerics.crank_step_deg
+    }
+
+    fn wants_fields(&self, crank_deg: f64) -> bool {
+        match &self.capture {
+            FieldCapture::None => false,
+            FieldCapture::All => true,
+            FieldCapture::At(list) => {
+                let half = 0.5 * self.params.numerics.crank_step_deg;
+                list.iter().any(|&a| {
+                    let d = (crank_deg - a + 360.0).rem_euclid(720.0) - 360.0;
+                    d > -half - 1e-9 && d <= half - 1e-9
+                })
+            }
+        }
+    }
+
+    /// Advances one crank step.
+    pub fn step(&mut self) -> Result<StepStatus, SolveError> {
+        if self.is_finished() {
+            return Ok(StepStatus::Finished);
+        }
+        let crank_deg = self.crank_deg(self.step);
+        let phi = crank_deg.to_radians();
+        let s = self.kin.displacement_m(phi);
+        let u = self.kin.sliding_velocity_m_s(phi);
+        let temp_k = self.params.liner_temperature.at(s);
+        let ctx = StepContext {
+            crank_deg,
+            dt_s: self.dt_s,
+            displacement_m: s,
+            sliding_m_s: u,
+            piston_acceleration_m_s2: self.kin.piston_acceleration_m_s2(phi),
+            p_chamber_pa: self.params.chamber_pressure.at(crank_deg),
+            p_crankcase_pa: self.params.crankcase_pressure_pa,
+            temp_k,
+            rheology: self.params.lubricant.at_temperature(temp_k),
+        };
+        let mut frame = Frame::empty(crank_deg);
+        frame.time_s = self.step as f64 * self.dt_s;
+        frame.piston_displacement_m = s;
+        frame.piston_velocity_m_s = -u;
+        frame.sliding_velocity_m_s = u;
+        frame.p_chamber_pa = ctx.p_chamber_pa;
+        frame.liner_temp_k = temp_k;
+        let want_fields = self.wants_fields(crank_deg);
+        let field = match &mut self.ring {
+            RingState::Rigid(ring) => {
+                let bc = Boundary {
+                    p_top_pa: ctx.p_chamber_pa,
+                    p_bot_pa: ctx.p_crankcase_pa,
+                    p_back_pa: ctx.p_chamber_pa,
+                };
+                frame.p_top_pa = bc.p_top_pa;
+                frame.p_bottom_pa = bc.p_bot_pa;
+                frame.p_back_pa = bc.p_back_pa;
+                ring.step(&ctx, &bc, &mut frame)?;
+                want_fields.then(|| {
+                    let c = ring.conjunction();
+                    FieldFrame {
+                        crank_deg,
+                        h_m: c.film_thickness_m().iter().map(|&v| v as f32).collect(),
+                        p_pa: c.film().pressure_pa().iter().map(|&v| v as f32).collect(),
+                        cavitated: c.film().cavitated().to_vec(),
+                        deflection_m: vec![0.0],
+                    }
+                })
+            }
+        };
+        frame.friction_total_n = frame.friction_viscous_n + frame.friction_boundary_n;
+        frame.power_friction_w = (frame.friction_total_n * u).abs();
+        frame.power_viscous_w = (frame.friction_viscous_n * u).abs();
+        frame.power_boundary_w = (frame.friction_boundary_n * u).abs();
+        self.frames.push(frame);
+        if let Some(f) = field {
+            self.fields.push(f);
+        }
+        self.step += 1;
+        self.total_steps += 1;
+        if self.step < self.steps_per_cycle {
+            return Ok(StepStatus::Stepped);
+        }
+        self.end_cycle()
+    }
+
+    fn end_cycle(&mut self) -> Result<StepStatus, SolveError> {
+        let h: Vec<f64> = self.frames.iter().map(|f| f.h_m_m).collect();
+        let residual = if self.prev_h.len() == h.len() {
+            h.iter()
+                .zip(&self.prev_h)
+                .map(|(a, b)| ((a - b) / a).abs())
+                .fold(0.0, f64::max)
+        } else {
+            f64::NAN
+        };
+        self.last_residual = residual;
+        let periodic = residual < self.params.numerics.periodicity_tol;
+        let cycle = self.cycle;
+        if periodic || cycle >= self.params.numerics.max_cycles {
+            let frames = std::mem::take(&mut self.frames);
+            let fields = std::mem::take(&mut self.fields);
+            let ctx = SummaryContext {
+                model: self.params.model.as_str(),
+                speed_rpm: self.params.engine.speed_rpm,
+                cycle_time_s: 2.0 * self.kin.revolution_time_s(),
+                displaced_volume_m3: self.cylinder.displaced_volume_m3(),
+                cycles: cycle,
+                periodicity_residual: residual,
+                periodic,
+                steps: self.total_steps,
+            };
+            let summary = summarize(&frames, &ctx);
+            let (nodes_x_m, stations) = match &self.ring {
+                RingState::Rigid(r) => (r.conjunction().film().nodes_m().to_vec(), vec![std::f64::consts::PI]),
+            };
+            self.result = Some(CycleResult {
+                frames,
+                fields,
+                nodes_x_m,
+                stations_theta_rad: stations,
+                summary,
+            });
+            return Ok(StepStatus::Finished);
+        }
+        self.prev_h = h;
+        self.frames.clear();
+        self.fields.clear();
+        self.cycle += 1;
+        self.step = 0;
+        Ok(StepStatus::CycleDone { cycle, residual })
+    }
+
+    /// Runs to the end, calling `on_progress` after every step and stopping
+    /// with [`SolveError::Cancelled`] as soon as `cancel` is set.
+    pub fn run_to_end(
+        mut self,
+        cancel: &AtomicBool,
+        mut on_progress: impl FnMut(&Progress),
+    ) -> Result<CycleResult, SolveError> {
+        loop {
+            if cancel.load(Ordering::Relaxed) {
+                return Err(SolveError::Cancelled);
+            }
+            let st = self.step()?;
+            on_progress(&self.progress());
+            if st == StepStatus::Finished {
+                break;
+            }
+        }
+        self.result.ok_or(SolveError::Cancelled)
+    }
+}
+
+/// Runs a whole solve without progress reporting.
+pub fn solve(params: Params) -> Result<CycleResult, SolveError> {
+    CycleStepper::new(params)?.run_to_end(&AtomicBool::new(false), |_| {})
+}

@@ -1,0 +1,155 @@
+//! Cycle integrals and statistics (PHYSICS.md §6, §10).
+//!
+//! With uniform crank steps the cycle mean of a quantity is the mean of its
+//! step values (the periodic trapezoidal rule). P̄_f = (1/T)∮|f_t U| dt,
+//! E_f = P̄_f T, FMEP share = E_f / V_d; "mean friction over a window" is
+//! the mean of |f_t| over the steps inside it.
+
+use super::frame::Frame;
+use serde::Serialize;
+
+/// The per-cycle summary written to `summary.json` (keys carry their unit).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[allow(non_snake_case)]
+pub struct Summary {
+    /// Model that ran.
+    pub model: String,
+    /// Engine speed (rpm).
+    pub speed_rpm: f64,
+    /// Cycle-mean friction power loss (W).
+    pub mean_power_friction_W: f64,
+    /// Cycle-mean viscous share |f_v U| (W).
+    pub mean_power_viscous_W: f64,
+    /// Cycle-mean boundary share |f_b U| (W).
+    pub mean_power_boundary_W: f64,
+    /// Boundary share of the friction power (−).
+    pub boundary_share: f64,
+    /// Friction energy per cycle (J).
+    pub energy_friction_J: f64,
+    /// Friction mean effective pressure of the top ring (kPa).
+    pub fmep_friction_kPa: f64,
+    /// Smallest film over the cycle (µm).
+    pub min_h_um: f64,
+    /// Where the smallest film occurs (deg).
+    pub min_h_crank_deg: f64,
+    /// Smallest film ratio λ over the cycle (−).
+    pub min_lambda: f64,
+    /// Fraction of the cycle in mixed or boundary lubrication, λ < 3 (−).
+    pub fraction_mixed: f64,
+    /// Mean |f_t| over −45…45° (N).
+    pub mean_abs_friction_m45_45_N: f64,
+    /// Mean |f_t| over −45…0° (N).
+    pub mean_abs_friction_m45_0_N: f64,
+    /// Mean |f_t| over 0…45° (N).
+    pub mean_abs_friction_0_45_N: f64,
+    /// Largest |f_t| (N).
+    pub max_abs_friction_N: f64,
+    /// Largest film pressure (MPa).
+    pub max_film_pressure_MPa: f64,
+    /// Engine cycles run.
+    pub cycles: usize,
+    /// Largest relative change of h_m between the last two cycles (−).
+    pub periodicity_residual: f64,
+    /// Whether the periodicity tolerance was met.
+    pub periodic: bool,
+    /// Crank steps per cycle.
+    pub steps_per_cycle: usize,
+    /// Crank steps computed in all.
+    pub steps: usize,
+    /// Mean force-balance iterations per step (last cycle).
+    pub mean_balance_iterations: f64,
+    /// Largest force-balance iterations at one step (last cycle).
+    pub max_balance_iterations: u32,
+    /// Cycle-mean ring strain energy (J), flexible models (NaN otherwise).
+    pub mean_strain_energy_J: f64,
+    /// Mean film–ring coupling iterations per step (NaN for rigid).
+    pub mean_coupling_iterations: f64,
+    /// Largest film–ring coupling iterations (0 for rigid).
+    pub max_coupling_iterations: u32,
+    /// Wall time of the run (s), filled in by the caller that measured it.
+    pub wall_time_s: f64,
+}
+
+fn mean_over<F: Fn(&Frame) -> f64>(frames: &[Frame], lo: f64, hi: f64, f: F) -> f64 {
+    let (s, n) = frames
+        .iter()
+        .filter(|fr| fr.crank_deg >= lo - 1e-9 && fr.crank_deg <= hi + 1e-9)
+        .fold((0.0, 0usize), |(s, n), fr| (s + f(fr), n + 1));
+    if n == 0 {
+        f64::NAN
+    } else {
+        s / n as f64
+    }
+}
+
+fn mean<F: Fn(&Frame) -> f64>(frames: &[Frame], f: F) -> f64 {
+    if frames.is_empty() {
+        return f64::NAN;
+    }
+    frames.iter().map(f).sum::<f64>() / frames.len() as f64
+}
+
+/// Inputs of the summary that are not in the frames.
+#[derive(Debug, Clone, Copy)]
+pub struct SummaryContext<'a> {
+    /// Model name.
+    pub model: &'a str,
+    /// Speed (rpm).
+    pub speed_rpm: f64,
+    /// Cycle period (s) = 2 revolutions.
+    pub cycle_time_s: f64,
+    /// Displaced volume (m³).
+    pub displaced_volume_m3: f64,
+    /// Cycles run.
+    pub cycles: usize,
+    /// Periodicity residual.
+    pub periodicity_residual: f64,
+    /// Whether it met the tolerance.
+    pub periodic: bool,
+    /// Steps computed in all.
+    pub steps: usize,
+}
+
+/// Computes the summary of one complete cycle.
+pub fn summarize(frames: &[Frame], ctx: &SummaryContext<'_>) -> Summary {
+    let p_f = mean(frames, |f| f.power_friction_w);
+    let p_v = mean(frames, |f| f.power_viscous_w);
+    let p_b = mean(frames, |f| f.power_boundary_w);
+    let e_f = p_f * ctx.cycle_time_s;
+    let (min_h, min_h_deg) = frames
+        .iter()
+        .fold((f64::INFINITY, f64::NAN), |acc, f| if f.h_min_m < acc.0 { (f.h_min_m, f.crank_deg) } else { acc });
+    let min_lambda = frames.iter().map(|f| f.lambda_min).fold(f64::INFINITY, f64::min);
+    let mixed = frames.iter().filter(|f| f.lambda_min < 3.0).count() as f64 / frames.len().max(1) as f64;
+    let n = frames.len().max(1) as f64;
+    Summary {
+        model: ctx.model.to_string(),
+        speed_rpm: ctx.speed_rpm,
+        mean_power_friction_W: p_f,
+        mean_power_viscous_W: p_v,
+        mean_power_boundary_W: p_b,
+        boundary_share: if p_v + p_b > 0.0 { p_b / (p_v + p_b) } else { 0.0 },
+        energy_friction_J: e_f,
+        fmep_friction_kPa: e_f / ctx.displaced_volume_m3 / 1e3,
+        min_h_um: min_h * 1e6,
+        min_h_crank_deg: min_h_deg,
+        min_lambda,
+        fraction_mixed: mixed,
+        mean_abs_friction_m45_45_N: mean_over(frames, -45.0, 45.0, |f| f.friction_total_n.abs()),
+        mean_abs_friction_m45_0_N: mean_over(frames, -45.0, 0.0, |f| f.friction_total_n.abs()),
+        mean_abs_friction_0_45_N: mean_over(frames, 0.0, 45.0, |f| f.friction_total_n.abs()),
+        max_abs_friction_N: frames.iter().map(|f| f.friction_total_n.abs()).fold(0.0, f64::max),
+        max_film_pressure_MPa: frames.iter().map(|f| f.p_max_film_pa).fold(0.0, f64::max) / 1e6,
+        cycles: ctx.cycles,
+        periodicity_residual: ctx.periodicity_residual,
+        periodic: ctx.periodic,
+        steps_per_cycle: frames.len(),
+        steps: ctx.steps,
+        mean_balance_iterations: frames.iter().map(|f| f.balance_iterations as f64).sum::<f64>() / n,
+        max_balance_iterations: frames.iter().map(|f| f.balance_iterations).max().unwrap_or(0),
+        mean_strain_energy_J: mean(frames, |f| f.ring_strain_energy_j),
+        mean_coupling_iterations: mean(frames, |f| f.coupling_iterations as f64),
+        max_coupling_iterations: frames.iter().map(|f| f.coupling_iterations).max().unwrap_or(0),
+        wall_time_s: f64::NAN,
+    }
+}

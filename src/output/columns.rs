@@ -1,0 +1,69 @@
+//! The cycle table's columns: name with unit, which models have it, and how
+//! to read it from a [`Frame`] (converting SI to the named unit).
+
+use crate::model::{Frame, ModelKind};
+
+/// One output column.
+pub struct Column {
+    /// Header, with the unit as suffix.
+    pub name: &'static str,
+    /// Reads the value in the header's unit.
+    pub get: fn(&Frame) -> f64,
+    /// Whether the rigid model computes it (flexible and blow-by have all
+    /// rigid columns plus their own).
+    pub rigid: bool,
+    /// Whether only the blow-by model computes it.
+    pub blowby_only: bool,
+}
+
+macro_rules! col {
+    ($name:literal, $rigid:expr, $bb:expr, |$f:ident| $e:expr) => {
+        Column {
+            name: $name,
+            get: |$f: &Frame| $e,
+            rigid: $rigid,
+            blowby_only: $bb,
+        }
+    };
+}
+
+/// Every column, in output order.
+pub const COLUMNS: &[Column] = &[
+    col!("crank_deg", true, false, |f| f.crank_deg),
+    col!("time_s", true, false, |f| f.time_s),
+    col!("piston_displacement_mm", true, false, |f| f.piston_displacement_m * 1e3),
+    col!("piston_velocity_m_s", true, false, |f| f.piston_velocity_m_s),
+    col!("sliding_velocity_m_s", true, false, |f| f.sliding_velocity_m_s),
+    col!("p_chamber_bar", true, false, |f| f.p_chamber_pa / 1e5),
+    col!("p_face_top_bar", true, false, |f| f.p_top_pa / 1e5),
+    col!("p_face_bottom_bar", true, false, |f| f.p_bottom_pa / 1e5),
+    col!("p_back_bar", true, false, |f| f.p_back_pa / 1e5),
+    col!("liner_temp_c", true, false, |f| f.liner_temp_k - 273.15),
+    col!("h_m_um", true, false, |f| f.h_m_m * 1e6),
+    col!("h_min_um", true, false, |f| f.h_min_m * 1e6),
+    col!("lambda_min", true, false, |f| f.lambda_min),
+    col!("w_hydro_N", true, false, |f| f.w_hydro_n),
+    col!("w_asperity_N", true, false, |f| f.w_asperity_n),
+    col!("load_applied_N", true, false, |f| f.load_applied_n),
+    col!("friction_viscous_N", true, false, |f| f.friction_viscous_n),
+    col!("friction_boundary_N", true, false, |f| f.friction_boundary_n),
+    col!("friction_total_N", true, false, |f| f.friction_total_n),
+    col!("power_friction_W", true, false, |f| f.power_friction_w),
+    col!("power_viscous_W", true, false, |f| f.power_viscous_w),
+    col!("power_boundary_W", true, false, |f| f.power_boundary_w),
+    col!("p_max_film_MPa", true, false, |f| f.p_max_film_pa / 1e6),
+    col!("balance_iterations", true, false, |f| f.balance_iterations as f64),
+    col!("ring_strain_energy_J", false, false, |f| f.ring_strain_energy_j),
+    col!("deflection_at_hmin_um", false, false, |f| f.deflection_at_hmin_m * 1e6),
+    col!("deflection_max_um", false, false, |f| f.deflection_max_m * 1e6),
+    col!("coupling_iterations", false, false, |f| f.coupling_iterations as f64),
+];
+
+/// The columns a model writes.
+pub fn columns_for(model: ModelKind) -> impl Iterator<Item = &'static Column> {
+    COLUMNS.iter().filter(move |c| match model {
+        ModelKind::Rigid => c.rigid,
+        ModelKind::Flexible => !c.blowby_only,
+        ModelKind::Blowby => true,
+    })
+}

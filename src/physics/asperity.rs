@@ -1,0 +1,255 @@
+//! Greenwood–Tripp asperity contact (seed eqs. 8–10, 13–14; PHYSICS.md §5).
+//!
+//! Per unit apparent area, at the local film ratio λ = h/σ:
+//!
+//! ```text
+//! p_a  = W_a/A = (16√2/15) π (ξκσ)² sqrt(σ/κ) E' F_5/2(λ)     (Pa)
+//! a_e  = A_e/A = π² (ξκσ)² F_2(λ)                              (−)
+//! 1/E' = (1 − ν1²)/E1 + (1 − ν2²)/E2
+//! ```
+//!
+//! The statistical functions F_n are either the seed's fifth-order
+//! polynomials (zero beyond λ = 2.224 and 2.295, clamped at zero where they
+//! dip slightly negative just below their cut-offs) or the exact integral
+//!
+//! ```text
+//! F_n(λ) = (2π)^(−1/2) ∫_λ^∞ (s − λ)^n e^(−s²/2) ds
+//! ```
+//!
+//! tabulated once at start-up (Gauss–Legendre quadrature) and interpolated
+//! with cubic Hermite polynomials using the exact derivative
+//! dF_n/dλ = −n F_(n−1).
+
+use std::sync::OnceLock;
+
+/// Which F_n functions to use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum GtFunctions {
+    /// The seed's fifth-order polynomial fits (eqs. 9 and 14).
+    #[default]
+    Polynomial,
+    /// The exact Greenwood–Tripp integrals.
+    Exact,
+}
+
+/// Seed eq. 9 cut-off of the F_5/2 polynomial.
+pub const LAMBDA_CUT_F52: f64 = 2.224;
+/// Seed eq. 14 cut-off of the F_2 polynomial.
+pub const LAMBDA_CUT_F2: f64 = 2.295;
+
+const F52_POLY: [f64; 6] = [0.6167, -1.0776, 0.7844, -0.2958, 0.0574, -0.0046];
+const F2_POLY: [f64; 6] = [0.5003, -0.8043, 0.5258, -0.1728, 0.0281, -0.0018];
+
+fn horner(c: &[f64; 6], x: f64) -> (f64, f64) {
+    let mut v = 0.0;
+    let mut d = 0.0;
+    for &ci in c.iter().rev() {
+        d = d * x + v;
+        v = v * x + ci;
+    }
+    (v, d)
+}
+
+/// Seed polynomial F_5/2(λ) and its derivative, clamped at zero.
+pub fn f52_polynomial(lambda: f64) -> (f64, f64) {
+    if lambda > LAMBDA_CUT_F52 {
+        return (0.0, 0.0);
+    }
+    let (v, d) = horner(&F52_POLY, lambda.max(0.0));
+    if v <= 0.0 {
+        (0.0, 0.0)
+    } else {
+        (v, d)
+    }
+}
+
+/// Seed polynomial F_2(λ) and its derivative, clamped at zero.
+pub fn f2_polynomial(lambda: f64) -> (f64, f64) {
+    if lambda > LAMBDA_CUT_F2 {
+        return (0.0, 0.0);
+    }
+    let (v, d) = horner(&F2_POLY, lambda.max(0.0));
+    if v <= 0.0 {
+        (0.0, 0.0)
+    } else {
+        (v, d)
+    }
+}
+
+/// Exact F_n(λ) by composite Gauss–Legendre quadrature of
+/// (2π)^(−1/2) ∫_0^∞ t^n e^(−(t+λ)²/2) dt (t = s − λ), to about 1e−13
+/// absolute. Slow (used to build the tables and in tests).
+pub fn f_exact_quadrature(n: f64, lambda: f64) -> f64 {
+    // Gauss–Legendre 10-point nodes and weights on [−1, 1].
+    const X: [f64; 5] = [
+        0.148_874_338_981_631_2,
+        0.433_395_394_129_247_2,
+        0.679_409_568_299_024_4,
+        0.865_063_366_688_984_5,
+        0.973_906_528_517_171_7,
+    ];
+    const W: [f64; 5] = [
+        0.295_524_224_714_752_9,
+        0.269_266_719_309_996_3,
+        0.219_086_362_515_982_0,
+        0.149_451_349_150_580_6,
+        0.066_671_344_308_688_1,
+    ];
+    // The integrand is negligible beyond t + λ = 12 (e^(−72) ≈ 5e−32).
+    let t_end = (12.0 - lambda).max(1.0);
+    let panels = 64;
+    let width = t_end / panels as f64;
+    let mut sum = 0.0;
+    for k in 0..panels {
+        let a = k as f64 * width;
+        let mid = a + 0.5 * width;
+        for i in 0..5 {
+            for sgn in [-1.0, 1.0] {
+                let t = mid + sgn * 0.5 * width * X[i];
+                sum += W[i] * 0.5 * width * t.powf(n) * (-0.5 * (t + lambda).powi(2)).exp();
+            }
+        }
+    }
+    sum / (2.0 * std::f64::consts::PI).sqrt()
+}
+
+const TABLE_MAX: f64 = 8.0;
+const TABLE_STEP: f64 = 0.005;
+
+struct Table {
+    f: Vec<f64>,
+    df: Vec<f64>,
+}
+
+impl Table {
+    fn build(n: f64) -> Self {
+        let m = (TABLE_MAX / TABLE_STEP).round() as usize + 1;
+        let mut f = Vec::with_capacity(m);
+        let mut df = Vec::with_capacity(m);
+        for i in 0..m {
+            let l = i as f64 * TABLE_STEP;
+            f.push(f_exact_quadrature(n, l));
+            df.push(-n * f_exact_quadrature(n - 1.0, l));
+        }
+        Self { f, df }
+    }
+
+    fn eval(&self, lambda: f64) -> (f64, f64) {
+        if lambda >= TABLE_MAX {
+            return (0.0, 0.0);
+        }
+        let l = lambda.max(0.0);
+        let u = l / TABLE_STEP;
+        let i = (u.floor() as usize).min(self.f.len() - 2);
+        let t = u - i as f64;
+        let (f0, f1) = (self.f[i], self.f[i + 1]);
+        let (d0, d1) = (self.df[i] * TABLE_STEP, self.df[i + 1] * TABLE_STEP);
+        let t2 = t * t;
+        let t3 = t2 * t;
+        let h00 = 2.0 * t3 - 3.0 * t2 + 1.0;
+        let h10 = t3 - 2.0 * t2 + t;
+        let h01 = -2.0 * t3 + 3.0 * t2;
+        let h11 = t3 - t2;
+        let v = h00 * f0 + h10 * d0 + h01 * f1 + h11 * d1;
+        let dv = (6.0 * t2 - 6.0 * t) * f0
+            + (3.0 * t2 - 4.0 * t + 1.0) * d0
+            + (-6.0 * t2 + 6.0 * t) * f1
+            + (3.0 * t2 - 2.0 * t) * d1;
+        (v, dv / TABLE_STEP)
+    }
+}
+
+fn table_f52() -> &'static Table {
+    static T: OnceLock<Table> = OnceLock::new();
+    T.get_or_init(|| Table::build(2.5))
+}
+
+fn table_f2() -> &'static Table {
+    static T: OnceLock<Table> = OnceLock::new();
+    T.get_or_init(|| Table::build(2.0))
+}
+
+/// Exact F_5/2(λ) and dF/dλ from the table.
+pub fn f52_exact(lambda: f64) -> (f64, f64) {
+    table_f52().eval(lambda)
+}
+
+/// Exact F_2(λ) and dF/dλ from the table.
+pub fn f2_exact(lambda: f64) -> (f64, f64) {
+    table_f2().eval(lambda)
+}
+
+/// Surface and material data of the Greenwood–Tripp model, SI.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AsperityModel {
+    /// Composite RMS roughness σ (m).
+    pub sigma_m: f64,
+    /// Roughness parameter ξκσ (−).
+    pub xi_kappa_sigma: f64,
+    /// Asperity slope parameter σ/κ (−).
+    pub sigma_over_kappa: f64,
+    /// Composite modulus E' (Pa), seed eq. 10.
+    pub composite_modulus_pa: f64,
+    /// Polynomial or exact statistical functions.
+    pub functions: GtFunctions,
+}
+
+/// Asperity contact at one point of the face.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct AsperityPoint {
+    /// Asperity pressure W_a/A (Pa).
+    pub pressure_pa: f64,
+    /// d(W_a/A)/dh (Pa/m), ≤ 0.
+    pub dpressure_dh: f64,
+    /// Real-to-apparent area ratio A_e/A (−).
+    pub area_fraction: f64,
+}
+
+impl AsperityModel {
+    /// Composite modulus E' from the liner (1) and ring (2) moduli and
+    /// Poisson ratios, seed eq. 10.
+    pub fn composite_modulus(e1_pa: f64, nu1: f64, e2_pa: f64, nu2: f64) -> f64 {
+        1.0 / ((1.0 - nu1 * nu1) / e1_pa + (1.0 - nu2 * nu2) / e2_pa)
+    }
+
+    /// Load coefficient (16√2/15) π (ξκσ)² sqrt(σ/κ) E' (Pa).
+    pub fn load_coefficient_pa(&self) -> f64 {
+        16.0 * std::f64::consts::SQRT_2 / 15.0
+            * std::f64::consts::PI
+            * self.xi_kappa_sigma.powi(2)
+            * self.sigma_over_kappa.sqrt()
+            * self.composite_modulus_pa
+    }
+
+    /// Area coefficient π² (ξκσ)² (−).
+    pub fn area_coefficient(&self) -> f64 {
+        std::f64::consts::PI.powi(2) * self.xi_kappa_sigma.powi(2)
+    }
+
+    /// F_5/2(λ), dF_5/2/dλ and F_2(λ) with the chosen functions.
+    pub fn functions_at(&self, lambda: f64) -> (f64, f64, f64) {
+        match self.functions {
+            GtFunctions::Polynomial => {
+                let (f52, d52) = f52_polynomial(lambda);
+                (f52, d52, f2_polynomial(lambda).0)
+            }
+            GtFunctions::Exact => {
+                let (f52, d52) = f52_exact(lambda);
+                (f52, d52, f2_exact(lambda).0)
+            }
+        }
+    }
+
+    /// Contact at local film thickness `h_m` (m).
+    #[inline]
+    pub fn at(&self, h_m: f64) -> AsperityPoint {
+        let lambda = h_m / self.sigma_m;
+        let (f52, d52, f2) = self.functions_at(lambda);
+        let k = self.load_coefficient_pa();
+        AsperityPoint {
+            pressure_pa: k * f52,
+            dpressure_dh: k * d52 / self.sigma_m,
+            area_fraction: self.area_coefficient() * f2,
+        }
+    }
+}

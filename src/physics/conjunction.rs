@@ -1,0 +1,196 @@
+//! The ring–liner conjunction at one circumferential station: film
+//! (Reynolds, §4), asperity contact (Greenwood–Tripp, §5) and friction
+//! (§6), all per unit circumferential length.
+//!
+//! Film shape (PHYSICS.md §3): h(x) = h_s(x) + c, where the clearance
+//! c = h_m + Δ(θ) is the station's local minimum clearance of the profile.
+//!
+//! Friction on the ring along x (seed eqs. 11–16):
+//!
+//! ```text
+//! τ   = −(h/2) ∂p/∂x + η U / h                        (viscous shear on the ring)
+//! f_v = ∫ τ φ (1 − A_e/A) dx                           (φ lubricant-filled fraction)
+//! f_b = sign(U) (τ0 ∫ (A_e/A) dx + ζ w_a)             (boundary friction)
+//! ```
+//!
+//! In a cavitated zone ∂p/∂x = 0 and only the filled fraction φ = h_r/h of
+//! the gap carries Couette shear.
+
+use super::asperity::AsperityModel;
+use super::face_profile::FaceProfile;
+use super::lubricant::RheologyAt;
+use super::reynolds::{FilmError, FilmProblem, FilmSummary, ReynoldsSolver};
+
+/// Boundary-friction constants.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BoundaryFriction {
+    /// Eyring limiting shear stress τ0 (Pa).
+    pub eyring_stress_pa: f64,
+    /// Asperity shear strength coefficient ζ (−).
+    pub asperity_shear: f64,
+}
+
+/// Operating state of a station for one evaluation.
+#[derive(Debug, Clone, Copy)]
+pub struct StationState {
+    /// Local minimum clearance c = h_m + Δ (m).
+    pub clearance_m: f64,
+    /// ∂h/∂t at the station (m/s).
+    pub squeeze_m_s: f64,
+    /// d(∂h/∂t)/dc (1/s), the implicit time-discretisation coefficient.
+    pub dsqueeze_dclearance_1_s: f64,
+    /// Sliding velocity U (m/s).
+    pub sliding_m_s: f64,
+    /// Top-edge pressure (Pa).
+    pub p_top_pa: f64,
+    /// Bottom-edge pressure (Pa).
+    pub p_bot_pa: f64,
+    /// Cavitation pressure (Pa).
+    pub p_cav_pa: f64,
+    /// Rheology at the film temperature.
+    pub rheology: RheologyAt,
+    /// Piezo-viscous and compressible lubricant.
+    pub piezo: bool,
+}
+
+/// Loads and friction at one station, per unit circumferential length.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct StationLoads {
+    /// Hydrodynamic load w_h (N/m).
+    pub w_hydro: f64,
+    /// dw_h/dc (N/m²).
+    pub dw_hydro: f64,
+    /// Asperity load w_a (N/m).
+    pub w_asperity: f64,
+    /// dw_a/dc (N/m²).
+    pub dw_asperity: f64,
+    /// ∫ A_e/A dx: real contact length (m).
+    pub contact_length_m: f64,
+    /// Viscous friction f_v on the ring (N/m), signed along x.
+    pub friction_viscous: f64,
+    /// Boundary friction f_b on the ring (N/m), signed along x.
+    pub friction_boundary: f64,
+    /// Smallest film thickness across the face (m).
+    pub h_min_m: f64,
+    /// Film solve details.
+    pub film: FilmSummary,
+}
+
+/// One station's conjunction: the grid, the sampled face profile and the
+/// work arrays.
+#[derive(Debug, Clone)]
+pub struct Conjunction {
+    solver: ReynoldsSolver,
+    h_s: Vec<f64>,
+    h: Vec<f64>,
+    asperity: AsperityModel,
+    boundary: BoundaryFriction,
+}
+
+impl Conjunction {
+    /// A conjunction on `nodes_x` nodes across the face of width `face_width_m`.
+    pub fn new(
+        nodes_x: usize,
+        face_width_m: f64,
+        profile: &FaceProfile,
+        asperity: AsperityModel,
+        boundary: BoundaryFriction,
+    ) -> Self {
+        let solver = ReynoldsSolver::new(nodes_x, face_width_m);
+        let h_s = profile.sample(solver.nodes_m());
+        let h = h_s.clone();
+        Self {
+            solver,
+            h_s,
+            h,
+            asperity,
+            boundary,
+        }
+    }
+
+    /// The Reynolds solver (pressure field, nodes) of the last evaluation.
+    pub fn film(&self) -> &ReynoldsSolver {
+        &self.solver
+    }
+
+    /// Film thickness at the nodes of the last evaluation (m).
+    pub fn film_thickness_m(&self) -> &[f64] {
+        &self.h
+    }
+
+    /// The sampled face profile h_s at the nodes (m).
+    pub fn profile_m(&self) -> &[f64] {
+        &self.h_s
+    }
+
+    /// Forgets the film solver's warm start.
+    pub fn reset(&mut self) {
+        self.solver.reset();
+    }
+
+    /// Solves the film and contact at the given state.
+    pub fn evaluate(&mut self, st: &StationState) -> Result<StationLoads, FilmError> {
+        for (h, hs) in self.h.iter_mut().zip(&self.h_s) {
+            *h = hs + st.clearance_m;
+        }
+        let film = self.solver.solve(&FilmProblem {
+            h_m: &self.h,
+            squeeze_m_s: st.squeeze_m_s,
+            dsqueeze_dshift_1_s: st.dsqueeze_dclearance_1_s,
+            sliding_m_s: st.sliding_m_s,
+            p_top_pa: st.p_top_pa,
+            p_bot_pa: st.p_bot_pa,
+            p_cav_pa: st.p_cav_pa,
+            rheology: st.rheology,
+            piezo: st.piezo,
+        })?;
+        let n = self.h.len();
+        let dx = self.solver.dx_m();
+        let p = self.solver.pressure_pa();
+        let eta = self.solver.viscosity_pa_s();
+        let phi = self.solver.film_fraction();
+        let mut w_a = 0.0;
+        let mut dw_a = 0.0;
+        let mut ae = 0.0;
+        let mut fv = 0.0;
+        let mut h_min = f64::INFINITY;
+        for i in 0..n {
+            let wgt = if i == 0 || i == n - 1 { 0.5 * dx } else { dx };
+            let h = self.h[i];
+            h_min = h_min.min(h);
+            let a = self.asperity.at(h);
+            let frac = a.area_fraction.min(1.0);
+            w_a += wgt * a.pressure_pa;
+            dw_a += wgt * a.dpressure_dh;
+            ae += wgt * frac;
+            let dpdx = if i == 0 {
+                (p[1] - p[0]) / dx
+            } else if i == n - 1 {
+                (p[n - 1] - p[n - 2]) / dx
+            } else {
+                (p[i + 1] - p[i - 1]) / (2.0 * dx)
+            };
+            let tau = -0.5 * h * dpdx + phi[i] * eta[i] * st.sliding_m_s / h;
+            fv += wgt * tau * (1.0 - frac);
+        }
+        let sign_u = if st.sliding_m_s > 0.0 {
+            1.0
+        } else if st.sliding_m_s < 0.0 {
+            -1.0
+        } else {
+            0.0
+        };
+        let fb = sign_u * (self.boundary.eyring_stress_pa * ae + self.boundary.asperity_shear * w_a);
+        Ok(StationLoads {
+            w_hydro: film.load_n_per_m,
+            dw_hydro: film.dload_dshift,
+            w_asperity: w_a,
+            dw_asperity: dw_a,
+            contact_length_m: ae,
+            friction_viscous: fv,
+            friction_boundary: fb,
+            h_min_m: h_min,
+            film,
+        })
+    }
+}

@@ -1,0 +1,114 @@
+//! Lubricant rheology: density (seed eq. 4) and Houpert's viscosity
+//! (seed eqs. 5–6), PHYSICS.md §2.
+//!
+//! Density, with γ the thermal expansion coefficient (1/K):
+//!
+//! ```text
+//! ρ = ρ0 [1 + 0.6e−9 (p − pa) / (1 + 1.7e−9 (p − pa))] [1 − γ (T − T0)]
+//! ```
+//!
+//! Viscosity (T in kelvin, η∞ = 6.31e−5 Pa·s, Cp = 1.98e8 Pa):
+//!
+//! ```text
+//! η = η0 exp{ ln(η0/η∞) [ ((T − 138)/(T0 − 138))^(−S0) (1 + (p − pa)/Cp)^Z − 1 ] }
+//! Z  = α0 Cp / ln(η0/η∞),   S0 = β0 (T0 − 138) / ln(η0/η∞)
+//! ```
+//!
+//! pa = 101 325 Pa is the reference pressure of both relations. Below pa the
+//! pressure term is clamped at pa (cavitated and sub-ambient films keep the
+//! ambient viscosity and density), which keeps `1 + (p − pa)/Cp` positive.
+
+/// Reference (ambient) pressure of both rheology relations (Pa).
+pub const P_REF_PA: f64 = 101_325.0;
+/// Houpert's limiting viscosity η∞ (Pa·s).
+pub const ETA_INF_PA_S: f64 = 6.31e-5;
+/// Houpert's pressure constant Cp (Pa).
+pub const CP_PA: f64 = 1.98e8;
+
+/// Lubricant properties at the reference state, SI.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Lubricant {
+    /// Dynamic viscosity η0 at (pa, T0) (Pa·s).
+    pub viscosity_pa_s: f64,
+    /// Density ρ0 at (pa, T0) (kg/m³).
+    pub density_kg_m3: f64,
+    /// Reference temperature T0 (K).
+    pub reference_temp_k: f64,
+    /// Pressure–viscosity coefficient α0 (1/Pa).
+    pub pressure_viscosity_1_pa: f64,
+    /// Temperature–viscosity coefficient β0 (1/K).
+    pub temperature_viscosity_1_k: f64,
+    /// Thermal expansion coefficient γ (1/K).
+    pub thermal_expansion_1_k: f64,
+}
+
+/// Viscosity evaluator at one temperature: the temperature factor and the
+/// exponents are computed once so that the pressure dependence costs one
+/// `powf` and one `exp` per node.
+#[derive(Debug, Clone, Copy)]
+pub struct RheologyAt {
+    eta0: f64,
+    ln_ratio: f64,
+    temp_factor: f64,
+    z: f64,
+    rho_t: f64,
+}
+
+impl Lubricant {
+    /// Houpert's piezo-viscous exponent Z = α0 Cp / ln(η0/η∞).
+    pub fn z(&self) -> f64 {
+        self.pressure_viscosity_1_pa * CP_PA / (self.viscosity_pa_s / ETA_INF_PA_S).ln()
+    }
+
+    /// Houpert's thermo-viscous exponent S0 = β0 (T0 − 138) / ln(η0/η∞).
+    pub fn s0(&self) -> f64 {
+        self.temperature_viscosity_1_k * (self.reference_temp_k - 138.0)
+            / (self.viscosity_pa_s / ETA_INF_PA_S).ln()
+    }
+
+    /// Prepares the rheology at film temperature `temp_k`.
+    pub fn at_temperature(&self, temp_k: f64) -> RheologyAt {
+        let ln_ratio = (self.viscosity_pa_s / ETA_INF_PA_S).ln();
+        let theta = ((temp_k - 138.0) / (self.reference_temp_k - 138.0)).max(1e-6);
+        RheologyAt {
+            eta0: self.viscosity_pa_s,
+            ln_ratio,
+            temp_factor: theta.powf(-self.s0()),
+            z: self.z(),
+            rho_t: self.density_kg_m3
+                * (1.0 - self.thermal_expansion_1_k * (temp_k - self.reference_temp_k)),
+        }
+    }
+
+    /// Viscosity η(p, T) (Pa·s), seed eq. 5.
+    pub fn viscosity_pa_s(&self, p_pa: f64, temp_k: f64) -> f64 {
+        self.at_temperature(temp_k).viscosity_pa_s(p_pa)
+    }
+
+    /// Density ρ(p, T) (kg/m³), seed eq. 4.
+    pub fn density_kg_m3(&self, p_pa: f64, temp_k: f64) -> f64 {
+        self.at_temperature(temp_k).density_kg_m3(p_pa)
+    }
+}
+
+impl RheologyAt {
+    /// Viscosity at pressure `p_pa` (Pa·s).
+    #[inline]
+    pub fn viscosity_pa_s(&self, p_pa: f64) -> f64 {
+        let dp = (p_pa - P_REF_PA).max(0.0);
+        let pf = (1.0 + dp / CP_PA).powf(self.z);
+        self.eta0 * (self.ln_ratio * (self.temp_factor * pf - 1.0)).exp()
+    }
+
+    /// Density at pressure `p_pa` (kg/m³).
+    #[inline]
+    pub fn density_kg_m3(&self, p_pa: f64) -> f64 {
+        let dp = (p_pa - P_REF_PA).max(0.0);
+        self.rho_t * (1.0 + 0.6e-9 * dp / (1.0 + 1.7e-9 * dp))
+    }
+
+    /// Viscosity at the ambient pressure and this temperature (Pa·s).
+    pub fn ambient_viscosity_pa_s(&self) -> f64 {
+        self.viscosity_pa_s(P_REF_PA)
+    }
+}

@@ -1,0 +1,13 @@
+//! The physics core: every relation of the ring–liner model, SI throughout,
+//! with no dependency on any user interface.
+
+pub mod asperity;
+pub mod conjunction;
+pub mod cylinder_pressure;
+pub mod face_profile;
+pub mod interp;
+pub mod kinematics;
+pub mod liner_temperature;
+pub mod lubricant;
+pub mod reynolds;
+pub mod ring_tension;

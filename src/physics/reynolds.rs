@@ -1,0 +1,473 @@
+//! One-dimensional compressible, piezo-viscous Reynolds equation across the
+//! ring face with squeeze and Swift–Stieber cavitation (seed eq. 1;
+//! PHYSICS.md §4).
+//!
+//! At one circumferential station, side leakage ignored:
+//!
+//! ```text
+//! ∂/∂x( ρ h³/(12 η) ∂p/∂x ) = (U/2) ∂(ρ h)/∂x + ρ ∂h/∂t
+//! ```
+//!
+//! The term h ∂ρ/∂t of ∂(ρh)/∂t is dropped: at ring pressures (≤ 100 MPa)
+//! the density changes by at most a few per cent over a crank step, orders of
+//! magnitude less than the film's own squeeze.
+//!
+//! # Discretisation
+//!
+//! Conservative finite volumes on `n` equally spaced nodes over
+//! x ∈ [−b/2, b/2]: the mass flux through the face between nodes i and i+1 is
+//! `q = −k (p_{i+1} − p_i)/Δx + (U/2)(ρh)_{i+½}` with `k = ρh³/(12η)` and
+//! `(ρh)_{i+½}` evaluated from the arithmetic means of the node values
+//! (central, second order). With the operator
+//! `(Lp)_i = [k_{i−½}(p_i − p_{i−1}) + k_{i+½}(p_i − p_{i+1})]/Δx²` (a
+//! symmetric M-matrix) the equation reads `Lp = f` with
+//! `f_i = −(U/2)((ρh)_{i+½} − (ρh)_{i−½})/Δx − ρ_i ∂h/∂t`.
+//!
+//! # Cavitation as a complementarity problem
+//!
+//! Swift–Stieber (Reynolds) cavitation is the obstacle problem
+//!
+//! ```text
+//! p ≥ p_c,   Lp − f ≥ 0,   (p − p_c)(Lp − f) = 0,
+//! ```
+//!
+//! solved exactly (to round-off) by a primal–dual active-set iteration
+//! (Hintermüller, Ito & Kunisch 2003), which terminates in finitely many
+//! steps for an M-matrix; each step is one Thomas solve. The rupture point
+//! and the condition p = p_c, ∂p/∂x = 0 there come out of the solution; the
+//! active set is kept between calls as a warm start, so a sequence of nearby
+//! solves usually needs one or two active-set steps.
+//!
+//! Piezo-viscosity and compressibility make `k` and `ρ` depend on `p`: they
+//! are updated by fixed-point iteration on the pressure field until the
+//! largest pressure change is below `1e−9` of the pressure scale.
+//!
+//! # Sensitivity
+//!
+//! For Newton iterations on the film clearance the solver also returns the
+//! derivative of the load `w_h = ∫ p dx` with respect to a uniform shift δ of
+//! the film (h → h + δ), with rheology and active set frozen: one more Thomas
+//! solve with the same matrix, `L dp = df/dδ − (dL/dδ) p`.
+
+use super::lubricant::RheologyAt;
+use thiserror::Error;
+
+/// Failure of a film solve.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum FilmError {
+    /// A film thickness was not positive and finite.
+    #[error("film thickness {h_m:e} m at node {node} is not positive")]
+    NonPositiveFilm { node: usize, h_m: f64 },
+    /// The piezo-viscous fixed point did not converge.
+    #[error("piezo-viscous iteration did not converge in {iterations} iterations (last change {change:e} of the pressure scale)")]
+    RheologyNotConverged { iterations: usize, change: f64 },
+    /// The active-set iteration did not terminate.
+    #[error("cavitation active-set iteration did not terminate in {iterations} steps")]
+    ActiveSetNotConverged { iterations: usize },
+    /// A non-finite pressure appeared.
+    #[error("non-finite pressure in the film solution")]
+    NonFinite,
+}
+
+/// The data of one film solve at one station.
+#[derive(Debug, Clone, Copy)]
+pub struct FilmProblem<'a> {
+    /// Film thickness at the nodes (m), all > 0.
+    pub h_m: &'a [f64],
+    /// ∂h/∂t, uniform across the face (m/s); negative while the film closes.
+    pub squeeze_m_s: f64,
+    /// d(∂h/∂t)/dδ for a uniform shift δ of the film (1/s): the implicit
+    /// time-discretisation coefficient, used only for the sensitivity.
+    pub dsqueeze_dshift_1_s: f64,
+    /// Sliding velocity U of the liner relative to the ring (m/s).
+    pub sliding_m_s: f64,
+    /// Pressure at the top edge x = −b/2 (Pa, absolute).
+    pub p_top_pa: f64,
+    /// Pressure at the bottom edge x = +b/2 (Pa, absolute).
+    pub p_bot_pa: f64,
+    /// Cavitation pressure (Pa, absolute); the effective value is
+    /// min(p_cav, p_top, p_bot).
+    pub p_cav_pa: f64,
+    /// Lubricant rheology at the film temperature.
+    pub rheology: RheologyAt,
+    /// Whether η and ρ follow the pressure (false: isoviscous, incompressible
+    /// at the ambient values).
+    pub piezo: bool,
+}
+
+/// Scalar results of a film solve, per unit circumferential length.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct FilmSummary {
+    /// Hydrodynamic load w_h = ∫ p dx (N/m, absolute pressure).
+    pub load_n_per_m: f64,
+    /// dw_h/dδ for a uniform shift δ of the film (N/m²).
+    pub dload_dshift: f64,
+    /// Largest pressure (Pa).
+    pub p_max_pa: f64,
+    /// Number of cavitated nodes.
+    pub cavitated_nodes: usize,
+    /// Active-set steps used (summed over the rheology iterations).
+    pub active_set_steps: usize,
+    /// Rheology fixed-point iterations used.
+    pub rheology_iterations: usize,
+}
+
+/// A reusable 1D Reynolds solver with its work arrays.
+#[derive(Debug, Clone)]
+pub struct ReynoldsSolver {
+    n: usize,
+    dx: f64,
+    x: Vec<f64>,
+    p: Vec<f64>,
+    p_old: Vec<f64>,
+    eta: Vec<f64>,
+    rho: Vec<f64>,
+    k_half: Vec<f64>,
+    rhoh_half: Vec<f64>,
+    rhs: Vec<f64>,
+    lower: Vec<f64>,
+    diag: Vec<f64>,
+    upper: Vec<f64>,
+    active: Vec<bool>,
+    new_active: Vec<bool>,
+    cprime: Vec<f64>,
+    dprime: Vec<f64>,
+    sens: Vec<f64>,
+    film_fraction: Vec<f64>,
+    have_pressure: bool,
+}
+
+/// Largest number of primal–dual active-set steps per linear solve.
+const MAX_ACTIVE_SET_STEPS: usize = 200;
+/// Largest number of piezo-viscous fixed-point iterations.
+const MAX_RHEOLOGY_ITERATIONS: usize = 100;
+/// Convergence of the rheology fixed point (relative to the pressure scale).
+const RHEOLOGY_TOL: f64 = 1e-9;
+
+impl ReynoldsSolver {
+    /// A solver on `n ≥ 3` equally spaced nodes across a face of width `b_m`.
+    pub fn new(n: usize, b_m: f64) -> Self {
+        let n = n.max(3);
+        let dx = b_m / (n - 1) as f64;
+        let x = (0..n).map(|i| -0.5 * b_m + i as f64 * dx).collect();
+        Self {
+            n,
+            dx,
+            x,
+            p: vec![0.0; n],
+            p_old: vec![0.0; n],
+            eta: vec![0.0; n],
+            rho: vec![0.0; n],
+            k_half: vec![0.0; n - 1],
+            rhoh_half: vec![0.0; n - 1],
+            rhs: vec![0.0; n],
+            lower: vec![0.0; n],
+            diag: vec![0.0; n],
+            upper: vec![0.0; n],
+            active: vec![false; n],
+            new_active: vec![false; n],
+            cprime: vec![0.0; n],
+            dprime: vec![0.0; n],
+            sens: vec![0.0; n],
+            film_fraction: vec![1.0; n],
+            have_pressure: false,
+        }
+    }
+
+    /// Node positions x (m), x = 0 at the face centre.
+    pub fn nodes_m(&self) -> &[f64] {
+        &self.x
+    }
+
+    /// Node spacing Δx (m).
+    pub fn dx_m(&self) -> f64 {
+        self.dx
+    }
+
+    /// Pressure at the nodes from the last solve (Pa).
+    pub fn pressure_pa(&self) -> &[f64] {
+        &self.p
+    }
+
+    /// Viscosity at the nodes from the last solve (Pa·s).
+    pub fn viscosity_pa_s(&self) -> &[f64] {
+        &self.eta
+    }
+
+    /// Cavitated nodes from the last solve.
+    pub fn cavitated(&self) -> &[bool] {
+        &self.active
+    }
+
+    /// Lubricant-filled fraction of the gap at the nodes from the last solve:
+    /// 1 in the full film; h_rupture/h in a cavitated zone (Swift–Stieber:
+    /// the Couette flux through the zone equals the flux at its upstream,
+    /// rupture boundary).
+    pub fn film_fraction(&self) -> &[f64] {
+        &self.film_fraction
+    }
+
+    /// Forgets the warm start (active set and last pressure).
+    pub fn reset(&mut self) {
+        self.active.iter_mut().for_each(|a| *a = false);
+        self.have_pressure = false;
+    }
+
+    /// Solves the film problem; the pressure field stays in the solver.
+    pub fn solve(&mut self, prob: &FilmProblem<'_>) -> Result<FilmSummary, FilmError> {
+        let n = self.n;
+        for (node, &h) in prob.h_m.iter().enumerate().take(n) {
+            if !(h > 0.0 && h.is_finite()) {
+                return Err(FilmError::NonPositiveFilm { node, h_m: h });
+            }
+        }
+        let p_c = prob.p_cav_pa.min(prob.p_top_pa).min(prob.p_bot_pa);
+        let scale = prob.p_top_pa.abs().max(prob.p_bot_pa.abs()).max(1.0);
+        if !self.have_pressure {
+            // Linear initial field between the edge pressures.
+            for i in 0..n {
+                let t = i as f64 / (n - 1) as f64;
+                self.p[i] = prob.p_top_pa + t * (prob.p_bot_pa - prob.p_top_pa);
+            }
+        }
+        let mut summary = FilmSummary::default();
+        let mut last_change = f64::INFINITY;
+        let max_iter = if prob.piezo { MAX_RHEOLOGY_ITERATIONS } else { 1 };
+        let mut converged = false;
+        for it in 0..max_iter {
+            self.update_rheology(prob);
+            self.assemble(prob);
+            if prob.piezo {
+                self.p_old.copy_from_slice(&self.p);
+            }
+            summary.active_set_steps += self.solve_lcp(p_c, scale)?;
+            summary.rheology_iterations = it + 1;
+            if prob.piezo {
+                let pmax = self.p.iter().fold(scale, |a, &b| a.max(b.abs()));
+                let change = self
+                    .p
+                    .iter()
+                    .zip(&self.p_old)
+                    .fold(0.0_f64, |a, (p, q)| a.max((p - q).abs()))
+                    / pmax;
+                last_change = change;
+                if change < RHEOLOGY_TOL {
+                    converged = true;
+                    break;
+                }
+            } else {
+                converged = true;
+            }
+        }
+        if !converged {
+            return Err(FilmError::RheologyNotConverged {
+                iterations: max_iter,
+                change: last_change,
+            });
+        }
+        if self.p.iter().any(|v| !v.is_finite()) {
+            self.have_pressure = false;
+            return Err(FilmError::NonFinite);
+        }
+        self.have_pressure = true;
+        summary.load_n_per_m = self.integrate(&self.p);
+        summary.dload_dshift = self.sensitivity(prob);
+        summary.p_max_pa = self.p.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        summary.cavitated_nodes = self.active.iter().filter(|&&a| a).count();
+        self.compute_film_fraction(prob);
+        Ok(summary)
+    }
+
+    fn update_rheology(&mut self, prob: &FilmProblem<'_>) {
+        if prob.piezo {
+            for i in 0..self.n {
+                self.eta[i] = prob.rheology.viscosity_pa_s(self.p[i]);
+                self.rho[i] = prob.rheology.density_kg_m3(self.p[i]);
+            }
+        } else {
+            let eta = prob.rheology.ambient_viscosity_pa_s();
+            let rho = prob.rheology.density_kg_m3(0.0);
+            self.eta.iter_mut().for_each(|v| *v = eta);
+            self.rho.iter_mut().for_each(|v| *v = rho);
+        }
+    }
+
+    fn assemble(&mut self, prob: &FilmProblem<'_>) {
+        let h = prob.h_m;
+        for i in 0..self.n - 1 {
+            let hm = 0.5 * (h[i] + h[i + 1]);
+            let rho = 0.5 * (self.rho[i] + self.rho[i + 1]);
+            let eta = 0.5 * (self.eta[i] + self.eta[i + 1]);
+            self.k_half[i] = rho * hm * hm * hm / (12.0 * eta);
+            self.rhoh_half[i] = rho * hm;
+        }
+        let dx2 = self.dx * self.dx;
+        let u2 = 0.5 * prob.sliding_m_s;
+        for i in 1..self.n - 1 {
+            let km = self.k_half[i - 1];
+            let kp = self.k_half[i];
+            self.lower[i] = -km;
+            self.diag[i] = km + kp;
+            self.upper[i] = -kp;
+            let f = -u2 * (self.rhoh_half[i] - self.rhoh_half[i - 1]) / self.dx
+                - self.rho[i] * prob.squeeze_m_s;
+            self.rhs[i] = f * dx2;
+        }
+        let last = self.n - 1;
+        self.rhs[0] = prob.p_top_pa;
+        self.rhs[last] = prob.p_bot_pa;
+    }
+
+    /// Primal–dual active-set solution of the obstacle problem with the
+    /// assembled operator; returns the number of steps.
+    fn solve_lcp(&mut self, p_c: f64, scale: f64) -> Result<usize, FilmError> {
+        let n = self.n;
+        let tol_p = 1e-12 * scale;
+        for step in 1..=MAX_ACTIVE_SET_STEPS {
+            self.thomas_with_active(p_c);
+            let mut changed = false;
+            for i in 1..n - 1 {
+                let now = if self.active[i] {
+                    let lam = self.lower[i] * self.p[i - 1]
+                        + self.diag[i] * self.p[i]
+                        + self.upper[i] * self.p[i + 1]
+                        - self.rhs[i];
+                    let tol_l = 1e-12 * (self.rhs[i].abs() + self.diag[i] * scale);
+                    lam > -tol_l
+                } else {
+                    self.p[i] < p_c - tol_p
+                };
+                self.new_active[i] = now;
+                changed |= now != self.active[i];
+            }
+            if !changed {
+                return Ok(step);
+            }
+            std::mem::swap(&mut self.active, &mut self.new_active);
+        }
+        Err(FilmError::ActiveSetNotConverged {
+            iterations: MAX_ACTIVE_SET_STEPS,
+        })
+    }
+
+    /// Thomas algorithm on the tridiagonal system with Dirichlet rows at the
+    /// edges and at the active (cavitated) nodes, p = p_c there.
+    fn thomas_with_active(&mut self, p_c: f64) {
+        let n = self.n;
+        // Row 0 is Dirichlet: p0 = rhs0.
+        self.cprime[0] = 0.0;
+        self.dprime[0] = self.rhs[0];
+        for i in 1..n {
+            let (a, b, c, d) = if i == n - 1 {
+                (0.0, 1.0, 0.0, self.rhs[i])
+            } else if self.active[i] {
+                (0.0, 1.0, 0.0, p_c)
+            } else {
+                (self.lower[i], self.diag[i], self.upper[i], self.rhs[i])
+            };
+            let m = b - a * self.cprime[i - 1];
+            self.cprime[i] = c / m;
+            self.dprime[i] = (d - a * self.dprime[i - 1]) / m;
+        }
+        self.p[n - 1] = self.dprime[n - 1];
+        for i in (0..n - 1).rev() {
+            self.p[i] = self.dprime[i] - self.cprime[i] * self.p[i + 1];
+        }
+    }
+
+    /// dw_h/dδ with frozen rheology and active set (see module doc).
+    fn sensitivity(&mut self, prob: &FilmProblem<'_>) -> f64 {
+        let n = self.n;
+        let h = prob.h_m;
+        let dx2 = self.dx * self.dx;
+        let u2 = 0.5 * prob.sliding_m_s;
+        // Reuse rhs for the sensitivity right-hand side; the pressure stays.
+        let mut rhs_s = std::mem::take(&mut self.rhs);
+        for i in 1..n - 1 {
+            let hm_minus = 0.5 * (h[i - 1] + h[i]);
+            let hm_plus = 0.5 * (h[i] + h[i + 1]);
+            let dk_m = 3.0 * self.k_half[i - 1] / hm_minus;
+            let dk_p = 3.0 * self.k_half[i] / hm_plus;
+            let rho_m = self.rhoh_half[i - 1] / hm_minus;
+            let rho_p = self.rhoh_half[i] / hm_plus;
+            let df = -u2 * (rho_p - rho_m) / self.dx - self.rho[i] * prob.dsqueeze_dshift_1_s;
+            let dlp = dk_m * (self.p[i] - self.p[i - 1]) + dk_p * (self.p[i] - self.p[i + 1]);
+            rhs_s[i] = df * dx2 - dlp;
+        }
+        rhs_s[0] = 0.0;
+        rhs_s[n - 1] = 0.0;
+        // Solve L s = rhs_s with s = 0 on the Dirichlet rows.
+        self.cprime[0] = 0.0;
+        self.dprime[0] = 0.0;
+        for i in 1..n {
+            let (a, b, c, d) = if i == n - 1 || self.active[i] {
+                (0.0, 1.0, 0.0, 0.0)
+            } else {
+                (self.lower[i], self.diag[i], self.upper[i], rhs_s[i])
+            };
+            let m = b - a * self.cprime[i - 1];
+            self.cprime[i] = c / m;
+            self.dprime[i] = (d - a * self.dprime[i - 1]) / m;
+        }
+        self.sens[n - 1] = self.dprime[n - 1];
+        for i in (0..n - 1).rev() {
+            self.sens[i] = self.dprime[i] - self.cprime[i] * self.sens[i + 1];
+        }
+        self.rhs = rhs_s;
+        let s = std::mem::take(&mut self.sens);
+        let v = self.integrate(&s);
+        self.sens = s;
+        v
+    }
+
+    fn compute_film_fraction(&mut self, prob: &FilmProblem<'_>) {
+        let n = self.n;
+        let h = prob.h_m;
+        self.film_fraction.iter_mut().for_each(|v| *v = 1.0);
+        let u = prob.sliding_m_s;
+        if u == 0.0 {
+            return;
+        }
+        if u > 0.0 {
+            // Flow towards +x: each cavitated zone ruptures at its left end.
+            let mut h_rup = None;
+            for i in 0..n {
+                if self.active[i] {
+                    let hr = *h_rup.get_or_insert(h[i.saturating_sub(1)]);
+                    self.film_fraction[i] = (hr / h[i]).min(1.0);
+                } else {
+                    h_rup = None;
+                }
+            }
+        } else {
+            let mut h_rup = None;
+            for i in (0..n).rev() {
+                if self.active[i] {
+                    let hr = *h_rup.get_or_insert(h[(i + 1).min(n - 1)]);
+                    self.film_fraction[i] = (hr / h[i]).min(1.0);
+                } else {
+                    h_rup = None;
+                }
+            }
+        }
+    }
+
+    /// Trapezoidal ∫ v dx over the face.
+    pub fn integrate(&self, v: &[f64]) -> f64 {
+        let n = self.n;
+        let inner: f64 = v[1..n - 1].iter().sum();
+        self.dx * (inner + 0.5 * (v[0] + v[n - 1]))
+    }
+
+    /// Central-difference ∂p/∂x at node i (one-sided at the edges) (Pa/m).
+    pub fn pressure_gradient_pa_m(&self, i: usize) -> f64 {
+        let n = self.n;
+        if i == 0 {
+            (self.p[1] - self.p[0]) / self.dx
+        } else if i == n - 1 {
+            (self.p[n - 1] - self.p[n - 2]) / self.dx
+        } else {
+            (self.p[i + 1] - self.p[i - 1]) / (2.0 * self.dx)
+        }
+    }
+}

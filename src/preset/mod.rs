@@ -1,0 +1,14 @@
+//! Preset files: the TOML schema (units in the key names), loading with
+//! `--set` overrides, and validation into SI [`crate::model::Params`].
+
+pub mod data_file;
+pub mod error;
+pub mod load;
+pub mod locate;
+pub mod schema;
+pub mod validate;
+
+pub use error::PresetError;
+pub use load::{apply_override, load_preset, parse_preset, to_toml, LoadedPreset};
+pub use schema::PresetFile;
+pub use validate::{to_params, to_params_with};

@@ -1,0 +1,273 @@
+//! The preset file schema: TOML sections and keys with their units in the
+//! key names. Every key is optional; a missing key takes the default shown
+//! here (the Honda CRF450R motored case, see `presets/crf450r_motored.toml`
+//! for the sources). Unknown keys are rejected.
+
+use serde::{Deserialize, Serialize};
+
+/// A whole preset file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(default, deny_unknown_fields)]
+pub struct PresetFile {
+    /// Free text shown by the tools.
+    pub description: String,
+    pub engine: EngineSection,
+    pub ring: RingSection,
+    pub liner: LinerSection,
+    pub lubricant: LubricantSection,
+    pub temperature: TemperatureSection,
+    pub surface: SurfaceSection,
+    pub pressure: PressureSection,
+    pub numerics: NumericsSection,
+    pub model: ModelSection,
+}
+
+/// `[engine]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct EngineSection {
+    pub bore_mm: f64,
+    pub stroke_mm: f64,
+    pub conrod_mm: f64,
+    pub speed_rpm: f64,
+    pub compression_ratio: f64,
+}
+
+impl Default for EngineSection {
+    fn default() -> Self {
+        Self {
+            bore_mm: 96.0,
+            stroke_mm: 62.1,
+            conrod_mm: 107.0,
+            speed_rpm: 2000.0,
+            compression_ratio: 12.0,
+        }
+    }
+}
+
+/// `[ring]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct RingSection {
+    pub face_width_mm: f64,
+    pub radial_thickness_mm: f64,
+    pub free_gap_mm: f64,
+    pub closed_gap_mm: f64,
+    pub crown_height_um: f64,
+    pub profile_offset_mm: f64,
+    /// Optional measured face profile: CSV with columns `x_mm, h_um`,
+    /// relative to the preset file.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub profile_csv: Option<String>,
+    pub youngs_modulus_gpa: f64,
+    pub poisson: f64,
+    pub density_kg_m3: f64,
+    /// Optional: set the elastic pressure directly instead of from the gaps.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub elastic_pressure_mpa: Option<f64>,
+    /// Optional: set the tangential tension F_t (p_e = 2 F_t / (B b)).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tangential_tension_n: Option<f64>,
+}
+
+impl Default for RingSection {
+    fn default() -> Self {
+        Self {
+            face_width_mm: 1.15,
+            radial_thickness_mm: 3.5,
+            free_gap_mm: 10.5,
+            closed_gap_mm: 0.25,
+            crown_height_um: 8.0,
+            profile_offset_mm: 0.0,
+            profile_csv: None,
+            youngs_modulus_gpa: 203.0,
+            poisson: 0.3,
+            density_kg_m3: 7850.0,
+            elastic_pressure_mpa: None,
+            tangential_tension_n: None,
+        }
+    }
+}
+
+/// `[liner]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct LinerSection {
+    pub youngs_modulus_gpa: f64,
+    pub poisson: f64,
+}
+
+impl Default for LinerSection {
+    fn default() -> Self {
+        Self {
+            youngs_modulus_gpa: 203.0,
+            poisson: 0.3,
+        }
+    }
+}
+
+/// `[lubricant]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct LubricantSection {
+    pub viscosity_mpas: f64,
+    pub density_kg_m3: f64,
+    pub reference_temp_c: f64,
+    pub pressure_viscosity_1_pa: f64,
+    pub temperature_viscosity_1_k: f64,
+    pub thermal_expansion_1_k: f64,
+    pub cavitation_pressure_bar: f64,
+    pub piezo_viscous: bool,
+    /// "swift_stieber" (the only one so far).
+    pub cavitation_model: String,
+}
+
+impl Default for LubricantSection {
+    fn default() -> Self {
+        Self {
+            viscosity_mpas: 10.0,
+            density_kg_m3: 806.0,
+            reference_temp_c: 110.0,
+            pressure_viscosity_1_pa: 2e-8,
+            temperature_viscosity_1_k: 0.04,
+            thermal_expansion_1_k: 6.4e-4,
+            cavitation_pressure_bar: 0.0,
+            piezo_viscous: true,
+            cavitation_model: "swift_stieber".into(),
+        }
+    }
+}
+
+/// `[temperature]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct TemperatureSection {
+    pub liner_tdc_c: f64,
+    pub liner_bdc_c: f64,
+}
+
+impl Default for TemperatureSection {
+    fn default() -> Self {
+        Self {
+            liner_tdc_c: 110.0,
+            liner_bdc_c: 90.0,
+        }
+    }
+}
+
+/// `[surface]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SurfaceSection {
+    pub sigma_um: f64,
+    pub xi_kappa_sigma: f64,
+    pub sigma_over_kappa: f64,
+    pub eyring_stress_mpa: f64,
+    pub asperity_shear: f64,
+    /// "polynomial" (seed eqs. 9, 14) or "exact".
+    pub gt_functions: String,
+}
+
+impl Default for SurfaceSection {
+    fn default() -> Self {
+        Self {
+            sigma_um: 0.4,
+            xi_kappa_sigma: 0.00369,
+            sigma_over_kappa: 0.0854,
+            eyring_stress_mpa: 2.0,
+            asperity_shear: 0.17,
+            gt_functions: "polynomial".into(),
+        }
+    }
+}
+
+/// `[pressure]`: the chamber pressure trace.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PressureSection {
+    /// "motored", "wiebe" or "csv".
+    pub kind: String,
+    pub intake_pressure_bar: f64,
+    pub exhaust_pressure_bar: f64,
+    pub crankcase_pressure_bar: f64,
+    /// Motored: polytropic exponent n.
+    pub polytropic_exponent: f64,
+    /// csv: file with `crank_deg` and `pressure_<unit>` columns, relative
+    /// to the preset.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub file: Option<String>,
+    /// Wiebe: start of combustion (deg).
+    pub wiebe_start_deg: f64,
+    /// Wiebe: duration (deg).
+    pub wiebe_duration_deg: f64,
+    /// Wiebe: shape factor m.
+    pub wiebe_shape: f64,
+    /// Wiebe: efficiency parameter a.
+    pub wiebe_efficiency: f64,
+    /// Wiebe: ratio of specific heats of the charge.
+    pub wiebe_gamma: f64,
+    /// Wiebe: target peak pressure (bar); used unless heat input is set.
+    pub wiebe_peak_bar: f64,
+    /// Wiebe: heat released per cycle (J), instead of a peak.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub wiebe_heat_input_j: Option<f64>,
+}
+
+impl Default for PressureSection {
+    fn default() -> Self {
+        Self {
+            kind: "motored".into(),
+            intake_pressure_bar: 1.0,
+            exhaust_pressure_bar: 1.0,
+            crankcase_pressure_bar: 1.01325,
+            polytropic_exponent: 1.3,
+            file: None,
+            wiebe_start_deg: -15.0,
+            wiebe_duration_deg: 50.0,
+            wiebe_shape: 2.0,
+            wiebe_efficiency: 5.0,
+            wiebe_gamma: 1.32,
+            wiebe_peak_bar: 60.0,
+            wiebe_heat_input_j: None,
+        }
+    }
+}
+
+/// `[numerics]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct NumericsSection {
+    pub crank_step_deg: f64,
+    pub nodes_x: i64,
+    pub nodes_theta: i64,
+    pub max_cycles: i64,
+    pub periodicity_tol: f64,
+    pub balance_tol: f64,
+}
+
+impl Default for NumericsSection {
+    fn default() -> Self {
+        Self {
+            crank_step_deg: 1.0,
+            nodes_x: 81,
+            nodes_theta: 72,
+            max_cycles: 8,
+            periodicity_tol: 1e-3,
+            balance_tol: 1e-6,
+        }
+    }
+}
+
+/// `[model]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ModelSection {
+    /// "rigid", "flexible" or "blowby".
+    pub kind: String,
+}
+
+impl Default for ModelSection {
+    fn default() -> Self {
+        Self { kind: "rigid".into() }
+    }
+}
