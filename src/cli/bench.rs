@@ -44,6 +44,7 @@ pub fn bench(a: &BenchArgs) -> anyhow::Result<()> {
         p_cav_pa: params.cavitation_pressure_pa,
         rheology: params.lubricant.at_temperature(temp),
         piezo: params.piezo_viscous,
+        rheology_iterations: 0,
     };
     let n = 20_000;
     // Cold solves (warm start forgotten) and warm solves (as inside a step).

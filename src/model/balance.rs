@@ -42,6 +42,7 @@ where
     let mut hi: Option<(f64, f64)> = None;
     let mut h = h0.clamp(H_MIN_M, H_MAX_M);
     for it in 1..=MAX_ITER {
+        let h_eval = h;
         let (r, dr) = eval(h).map_err(RootFailure::Evaluation)?;
         if !r.is_finite() {
             return Err(RootFailure::Evaluation(format!("non-finite residual at h = {h:e} m")));
@@ -74,8 +75,11 @@ where
             (_, None, None) => h,
         };
         if let (Some((l, _)), Some((u, _))) = (lo, hi) {
+            // The bracket has shrunk to round-off around a point where the
+            // residual jumps (an active-set switch): accept the last
+            // evaluated point, whose loads the caller holds.
             if (u - l) <= 1e-14 * u {
-                return Ok(Root { h: 0.5 * (l + u), iterations: it });
+                return Ok(Root { h: h_eval, iterations: it });
             }
         }
         if h > H_MAX_M || h < H_MIN_M {

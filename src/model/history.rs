@@ -14,6 +14,8 @@ pub struct History {
     pub h1: Option<f64>,
     /// h_{n−2} (m), if any.
     pub h2: Option<f64>,
+    /// h_{n−3} (m), if any (for the predictor only).
+    pub h3: Option<f64>,
 }
 
 /// ḣ = a h + b and ḧ = c h + d at the new level, for a candidate h.
@@ -44,6 +46,7 @@ impl Rates {
 impl History {
     /// Pushes an accepted value.
     pub fn push(&mut self, h: f64) {
+        self.h3 = self.h2;
         self.h2 = self.h1;
         self.h1 = Some(h);
     }
@@ -75,7 +78,17 @@ impl History {
     /// A first-guess extrapolation of the next value.
     pub fn predict(&self) -> Option<f64> {
         match (self.h1, self.h2) {
-            (Some(h1), Some(h2)) => Some((2.0 * h1 - h2).clamp(0.5 * h1, 2.0 * h1)),
+            (Some(h1), Some(h2)) => {
+                // Quadratic extrapolation in log h (the clearance varies over
+                // decades near the reversals), limited to a factor 2.
+                let l1 = h1.ln();
+                let l2 = h2.ln();
+                let guess = match self.h3 {
+                    Some(h3) => 3.0 * l1 - 3.0 * l2 + h3.ln(),
+                    None => 2.0 * l1 - l2,
+                };
+                Some(guess.exp().clamp(0.5 * h1, 2.0 * h1))
+            }
             (Some(h1), None) => Some(h1),
             _ => None,
         }

@@ -9,7 +9,9 @@
 //! solved for h_m at every step with the squeeze (BDF2) and inertia
 //! discretised implicitly (see `history`), by the safeguarded Newton
 //! iteration of `balance` on R(h) = (p_e + P_back) b − w_h − w_a + m' ḧ, to
-//! |R| ≤ tol · max(applied, w_h + w_a).
+//! |R| ≤ tol · max(applied, w_h + w_a). The film's piezo-viscous rheology is
+//! updated once per evaluation (lagged) and the iteration continues until it
+//! has settled too, so the balance and the rheology converge together.
 
 use super::balance::{solve_monotone, RootFailure};
 use super::error::SolveError;
@@ -18,6 +20,12 @@ use super::history::History;
 use super::params::Params;
 use super::step_context::StepContext;
 use crate::physics::conjunction::{Conjunction, StationLoads, StationState};
+
+/// The lagged rheology (one fixed-point update per balance evaluation) has
+/// settled when the pressure field changes by less than this fraction of the
+/// pressure scale; its effect on the load is then far below the balance
+/// tolerance.
+pub const RHEOLOGY_SETTLED: f64 = 1e-8;
 
 /// Initial guess of the clearance before any history exists (m).
 pub const INITIAL_CLEARANCE_M: f64 = 2e-6;
@@ -93,7 +101,7 @@ impl RigidRing {
         let rates = self.history.rates(ctx.dt_s);
         let applied = (self.p_e + bc.p_back_pa) * self.b_m;
         let h0 = self.history.predict().unwrap_or(INITIAL_CLEARANCE_M);
-        let mut last: Option<StationLoads> = None;
+        let mut last: Option<(StationLoads, StationState)> = None;
         let mut last_err: Option<crate::physics::reynolds::FilmError> = None;
         let conj = &mut self.conj;
         let (m, piezo, p_cav, tol) = (self.m_per_len, self.piezo, self.p_cav, self.tol);
@@ -108,15 +116,17 @@ impl RigidRing {
                 p_cav_pa: p_cav,
                 rheology: ctx.rheology,
                 piezo,
+                rheology_iterations: 1,
             };
-            match conj.evaluate(&st) {
+            match conj.loads(&st) {
                 Ok(l) => {
                     let r = applied - l.w_hydro - l.w_asperity + m * rates.acceleration(h);
                     let dr = -l.dw_hydro - l.dw_asperity + m * rates.c;
                     let scale = applied.abs().max(l.w_hydro.abs() + l.w_asperity.abs());
-                    last = Some(l);
-                    // Report a converged residual as exactly zero.
-                    if r.abs() <= tol * scale {
+                    last = Some((l, st));
+                    // Converged when the balance holds and the lagged
+                    // rheology has settled; reported as exactly zero.
+                    if r.abs() <= tol * scale && l.film.rheology_change < RHEOLOGY_SETTLED {
                         Ok((0.0, dr))
                     } else {
                         Ok((r, dr))
@@ -138,10 +148,11 @@ impl RigidRing {
                 reason: describe(&f),
             },
         })?;
-        let loads = last.ok_or(SolveError::Balance {
+        let (mut loads, st) = last.ok_or(SolveError::Balance {
             crank_deg: ctx.crank_deg,
             reason: "no evaluation".into(),
         })?;
+        self.conj.friction(&st, &mut loads);
         self.history.push(root.h);
         let c = self.circ;
         frame.h_m_m = root.h;

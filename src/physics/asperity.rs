@@ -243,13 +243,56 @@ impl AsperityModel {
     /// Contact at local film thickness `h_m` (m).
     #[inline]
     pub fn at(&self, h_m: f64) -> AsperityPoint {
-        let lambda = h_m / self.sigma_m;
-        let (f52, d52, f2) = self.functions_at(lambda);
-        let k = self.load_coefficient_pa();
+        self.prepared().at(h_m)
+    }
+
+    /// The model with its coefficients computed once, for loops over nodes.
+    pub fn prepared(&self) -> PreparedAsperity {
+        PreparedAsperity {
+            inv_sigma: 1.0 / self.sigma_m,
+            load: self.load_coefficient_pa(),
+            area: self.area_coefficient(),
+            functions: self.functions,
+            cutoff: match self.functions {
+                GtFunctions::Polynomial => LAMBDA_CUT_F2.max(LAMBDA_CUT_F52),
+                GtFunctions::Exact => TABLE_MAX,
+            },
+        }
+    }
+}
+
+/// [`AsperityModel`] with its constant coefficients evaluated.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PreparedAsperity {
+    inv_sigma: f64,
+    load: f64,
+    area: f64,
+    functions: GtFunctions,
+    cutoff: f64,
+}
+
+impl PreparedAsperity {
+    /// Contact at local film thickness `h_m` (m).
+    #[inline]
+    pub fn at(&self, h_m: f64) -> AsperityPoint {
+        let lambda = h_m * self.inv_sigma;
+        if lambda >= self.cutoff {
+            return AsperityPoint::default();
+        }
+        let (f52, d52, f2) = match self.functions {
+            GtFunctions::Polynomial => {
+                let (f52, d52) = f52_polynomial(lambda);
+                (f52, d52, f2_polynomial(lambda).0)
+            }
+            GtFunctions::Exact => {
+                let (f52, d52) = f52_exact(lambda);
+                (f52, d52, f2_exact(lambda).0)
+            }
+        };
         AsperityPoint {
-            pressure_pa: k * f52,
-            dpressure_dh: k * d52 / self.sigma_m,
-            area_fraction: self.area_coefficient() * f2,
+            pressure_pa: self.load * f52,
+            dpressure_dh: self.load * d52 * self.inv_sigma,
+            area_fraction: self.area * f2,
         }
     }
 }

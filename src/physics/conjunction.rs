@@ -16,7 +16,7 @@
 //! In a cavitated zone ∂p/∂x = 0 and only the filled fraction φ = h_r/h of
 //! the gap carries Couette shear.
 
-use super::asperity::AsperityModel;
+use super::asperity::{AsperityModel, PreparedAsperity};
 use super::face_profile::FaceProfile;
 use super::lubricant::RheologyAt;
 use super::reynolds::{FilmError, FilmProblem, FilmSummary, ReynoldsSolver};
@@ -51,6 +51,9 @@ pub struct StationState {
     pub rheology: RheologyAt,
     /// Piezo-viscous and compressible lubricant.
     pub piezo: bool,
+    /// Rheology iterations per evaluation (0: to convergence), see
+    /// [`FilmProblem::rheology_iterations`].
+    pub rheology_iterations: usize,
 }
 
 /// Loads and friction at one station, per unit circumferential length.
@@ -83,7 +86,7 @@ pub struct Conjunction {
     solver: ReynoldsSolver,
     h_s: Vec<f64>,
     h: Vec<f64>,
-    asperity: AsperityModel,
+    asperity: PreparedAsperity,
     boundary: BoundaryFriction,
 }
 
@@ -103,7 +106,7 @@ impl Conjunction {
             solver,
             h_s,
             h,
-            asperity,
+            asperity: asperity.prepared(),
             boundary,
         }
     }
@@ -128,8 +131,10 @@ impl Conjunction {
         self.solver.reset();
     }
 
-    /// Solves the film and contact at the given state.
-    pub fn evaluate(&mut self, st: &StationState) -> Result<StationLoads, FilmError> {
+    /// Solves the film and the asperity contact at the given state: the
+    /// loads and their slopes (friction is left at zero; see
+    /// [`Conjunction::friction`]).
+    pub fn loads(&mut self, st: &StationState) -> Result<StationLoads, FilmError> {
         for (h, hs) in self.h.iter_mut().zip(&self.h_s) {
             *h = hs + st.clearance_m;
         }
@@ -143,25 +148,47 @@ impl Conjunction {
             p_cav_pa: st.p_cav_pa,
             rheology: st.rheology,
             piezo: st.piezo,
+            rheology_iterations: st.rheology_iterations,
         })?;
         let n = self.h.len();
         let dx = self.solver.dx_m();
-        let p = self.solver.pressure_pa();
-        let eta = self.solver.viscosity_pa_s();
-        let phi = self.solver.film_fraction();
         let mut w_a = 0.0;
         let mut dw_a = 0.0;
-        let mut ae = 0.0;
-        let mut fv = 0.0;
         let mut h_min = f64::INFINITY;
         for i in 0..n {
             let wgt = if i == 0 || i == n - 1 { 0.5 * dx } else { dx };
             let h = self.h[i];
             h_min = h_min.min(h);
             let a = self.asperity.at(h);
-            let frac = a.area_fraction.min(1.0);
             w_a += wgt * a.pressure_pa;
             dw_a += wgt * a.dpressure_dh;
+        }
+        Ok(StationLoads {
+            w_hydro: film.load_n_per_m,
+            dw_hydro: film.dload_dshift,
+            w_asperity: w_a,
+            dw_asperity: dw_a,
+            h_min_m: h_min,
+            film,
+            ..StationLoads::default()
+        })
+    }
+
+    /// Adds viscous and boundary friction (and the real contact length) to
+    /// `loads`, from the film of the last [`Conjunction::loads`] call at the
+    /// same state.
+    pub fn friction(&self, st: &StationState, loads: &mut StationLoads) {
+        let n = self.h.len();
+        let dx = self.solver.dx_m();
+        let p = self.solver.pressure_pa();
+        let eta = self.solver.viscosity_pa_s();
+        let phi = self.solver.film_fraction();
+        let mut ae = 0.0;
+        let mut fv = 0.0;
+        for i in 0..n {
+            let wgt = if i == 0 || i == n - 1 { 0.5 * dx } else { dx };
+            let h = self.h[i];
+            let frac = self.asperity.at(h).area_fraction.min(1.0);
             ae += wgt * frac;
             let dpdx = if i == 0 {
                 (p[1] - p[0]) / dx
@@ -180,17 +207,15 @@ impl Conjunction {
         } else {
             0.0
         };
-        let fb = sign_u * (self.boundary.eyring_stress_pa * ae + self.boundary.asperity_shear * w_a);
-        Ok(StationLoads {
-            w_hydro: film.load_n_per_m,
-            dw_hydro: film.dload_dshift,
-            w_asperity: w_a,
-            dw_asperity: dw_a,
-            contact_length_m: ae,
-            friction_viscous: fv,
-            friction_boundary: fb,
-            h_min_m: h_min,
-            film,
-        })
+        loads.contact_length_m = ae;
+        loads.friction_viscous = fv;
+        loads.friction_boundary = sign_u * (self.boundary.eyring_stress_pa * ae + self.boundary.asperity_shear * loads.w_asperity);
+    }
+
+    /// Loads and friction at the given state.
+    pub fn evaluate(&mut self, st: &StationState) -> Result<StationLoads, FilmError> {
+        let mut l = self.loads(st)?;
+        self.friction(st, &mut l);
+        Ok(l)
     }
 }

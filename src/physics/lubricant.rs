@@ -107,6 +107,26 @@ impl RheologyAt {
         self.rho_t * (1.0 + 0.6e-9 * dp / (1.0 + 1.7e-9 * dp))
     }
 
+    /// Viscosity, its pressure slope, density and its pressure slope:
+    /// (η, dη/dp, ρ, dρ/dp) in (Pa·s, s, kg/m³, kg/(m³·Pa)). The slopes are
+    /// zero below pa, where both relations are clamped.
+    #[inline]
+    pub fn with_slopes(&self, p_pa: f64) -> (f64, f64, f64, f64) {
+        let dp = p_pa - P_REF_PA;
+        if dp <= 0.0 {
+            let eta = self.eta0 * (self.ln_ratio * (self.temp_factor - 1.0)).exp();
+            return (eta, 0.0, self.rho_t, 0.0);
+        }
+        let base = 1.0 + dp / CP_PA;
+        let pf = base.powf(self.z);
+        let eta = self.eta0 * (self.ln_ratio * (self.temp_factor * pf - 1.0)).exp();
+        let deta = eta * self.ln_ratio * self.temp_factor * self.z * pf / (CP_PA * base);
+        let den = 1.0 + 1.7e-9 * dp;
+        let rho = self.rho_t * (1.0 + 0.6e-9 * dp / den);
+        let drho = self.rho_t * 0.6e-9 / (den * den);
+        (eta, deta, rho, drho)
+    }
+
     /// Viscosity at the ambient pressure and this temperature (Pa·s).
     pub fn ambient_viscosity_pa_s(&self) -> f64 {
         self.viscosity_pa_s(P_REF_PA)

@@ -38,9 +38,13 @@
 //! active set is kept between calls as a warm start, so a sequence of nearby
 //! solves usually needs one or two active-set steps.
 //!
-//! Piezo-viscosity and compressibility make `k` and `ρ` depend on `p`: they
-//! are updated by fixed-point iteration on the pressure field until the
-//! largest pressure change is below `1e−9` of the pressure scale.
+//! Piezo-viscosity and compressibility make `k` and `ρ` depend on `p`: the
+//! nonlinear equations are solved by Newton's method (the Jacobian is
+//! tridiagonal; each Newton step is itself an obstacle problem solved as
+//! above) until the largest pressure change is below `1e−9` of the pressure
+//! scale. Should a Newton step break the M-matrix property or stop
+//! contracting, the iteration continues with Picard steps (rheology frozen
+//! at the last pressure).
 //!
 //! # Sensitivity
 //!
@@ -93,6 +97,11 @@ pub struct FilmProblem<'a> {
     /// Whether η and ρ follow the pressure (false: isoviscous, incompressible
     /// at the ambient values).
     pub piezo: bool,
+    /// Rheology fixed-point iterations allowed: 0 iterates to convergence;
+    /// `k > 0` stops after k (lagged rheology: an outer iteration, such as the
+    /// force balance, continues from the pressure kept in the solver and
+    /// checks [`FilmSummary::rheology_change`]).
+    pub rheology_iterations: usize,
 }
 
 /// Scalar results of a film solve, per unit circumferential length.
@@ -110,6 +119,9 @@ pub struct FilmSummary {
     pub active_set_steps: usize,
     /// Rheology fixed-point iterations used.
     pub rheology_iterations: usize,
+    /// Largest pressure change of the last rheology iteration, relative to
+    /// the pressure scale (0 for an isoviscous film).
+    pub rheology_change: f64,
 }
 
 /// A reusable 1D Reynolds solver with its work arrays.
@@ -121,8 +133,12 @@ pub struct ReynoldsSolver {
     p: Vec<f64>,
     p_old: Vec<f64>,
     eta: Vec<f64>,
+    deta: Vec<f64>,
     rho: Vec<f64>,
+    drho: Vec<f64>,
     k_half: Vec<f64>,
+    k_left: Vec<f64>,
+    k_right: Vec<f64>,
     rhoh_half: Vec<f64>,
     rhs: Vec<f64>,
     lower: Vec<f64>,
@@ -157,8 +173,12 @@ impl ReynoldsSolver {
             p: vec![0.0; n],
             p_old: vec![0.0; n],
             eta: vec![0.0; n],
+            deta: vec![0.0; n],
             rho: vec![0.0; n],
+            drho: vec![0.0; n],
             k_half: vec![0.0; n - 1],
+            k_left: vec![0.0; n - 1],
+            k_right: vec![0.0; n - 1],
             rhoh_half: vec![0.0; n - 1],
             rhs: vec![0.0; n],
             lower: vec![0.0; n],
@@ -232,15 +252,32 @@ impl ReynoldsSolver {
         }
         let mut summary = FilmSummary::default();
         let mut last_change = f64::INFINITY;
-        let max_iter = if prob.piezo { MAX_RHEOLOGY_ITERATIONS } else { 1 };
+        let max_iter = match (prob.piezo, prob.rheology_iterations) {
+            (false, _) => 1,
+            (true, 0) => MAX_RHEOLOGY_ITERATIONS,
+            (true, k) => k,
+        };
+        let lagged = prob.piezo && prob.rheology_iterations > 0;
         let mut converged = false;
+        let mut newton = prob.piezo;
+        let mut growing = 0;
         for it in 0..max_iter {
             self.update_rheology(prob);
-            self.assemble(prob);
+            self.assemble(prob, newton);
             if prob.piezo {
                 self.p_old.copy_from_slice(&self.p);
             }
-            summary.active_set_steps += self.solve_lcp(p_c, scale)?;
+            match self.solve_lcp(p_c, scale) {
+                Ok(k) => summary.active_set_steps += k,
+                Err(_) if newton => {
+                    // The Newton matrix lost the M-matrix property here:
+                    // continue with Picard steps from the last pressure.
+                    newton = false;
+                    self.p.copy_from_slice(&self.p_old);
+                    continue;
+                }
+                Err(e) => return Err(e),
+            }
             summary.rheology_iterations = it + 1;
             if prob.piezo {
                 let pmax = self.p.iter().fold(scale, |a, &b| a.max(b.abs()));
@@ -250,12 +287,19 @@ impl ReynoldsSolver {
                     .zip(&self.p_old)
                     .fold(0.0_f64, |a, (p, q)| a.max((p - q).abs()))
                     / pmax;
+                if newton && change > last_change && last_change.is_finite() {
+                    growing += 1;
+                    if growing >= 3 {
+                        newton = false;
+                    }
+                }
                 last_change = change;
-                if change < RHEOLOGY_TOL {
+                if change < RHEOLOGY_TOL || (lagged && it + 1 == max_iter) {
                     converged = true;
                     break;
                 }
             } else {
+                last_change = 0.0;
                 converged = true;
             }
         }
@@ -270,6 +314,7 @@ impl ReynoldsSolver {
             return Err(FilmError::NonFinite);
         }
         self.have_pressure = true;
+        summary.rheology_change = last_change;
         summary.load_n_per_m = self.integrate(&self.p);
         summary.dload_dshift = self.sensitivity(prob);
         summary.p_max_pa = self.p.iter().copied().fold(f64::NEG_INFINITY, f64::max);
@@ -280,38 +325,77 @@ impl ReynoldsSolver {
 
     fn update_rheology(&mut self, prob: &FilmProblem<'_>) {
         if prob.piezo {
+            // Below the reference pressure both relations are clamped: one
+            // evaluation serves every such node (cavitated zones included).
+            let ambient = prob.rheology.with_slopes(super::lubricant::P_REF_PA);
             for i in 0..self.n {
-                self.eta[i] = prob.rheology.viscosity_pa_s(self.p[i]);
-                self.rho[i] = prob.rheology.density_kg_m3(self.p[i]);
+                let (eta, deta, rho, drho) = if self.p[i] <= super::lubricant::P_REF_PA {
+                    ambient
+                } else {
+                    prob.rheology.with_slopes(self.p[i])
+                };
+                self.eta[i] = eta;
+                self.deta[i] = deta;
+                self.rho[i] = rho;
+                self.drho[i] = drho;
             }
         } else {
             let eta = prob.rheology.ambient_viscosity_pa_s();
             let rho = prob.rheology.density_kg_m3(0.0);
             self.eta.iter_mut().for_each(|v| *v = eta);
             self.rho.iter_mut().for_each(|v| *v = rho);
+            self.deta.iter_mut().for_each(|v| *v = 0.0);
+            self.drho.iter_mut().for_each(|v| *v = 0.0);
         }
     }
 
-    fn assemble(&mut self, prob: &FilmProblem<'_>) {
+    /// Assembles the linearised problem `J p_new = J p − F(p)` at the current
+    /// pressure: the Newton step of the nonlinear (piezo-viscous,
+    /// compressible) equations when `newton`, else the Picard step with the
+    /// rheology frozen (`J = L`).
+    fn assemble(&mut self, prob: &FilmProblem<'_>, newton: bool) {
         let h = prob.h_m;
         for i in 0..self.n - 1 {
             let hm = 0.5 * (h[i] + h[i + 1]);
             let rho = 0.5 * (self.rho[i] + self.rho[i + 1]);
             let eta = 0.5 * (self.eta[i] + self.eta[i + 1]);
-            self.k_half[i] = rho * hm * hm * hm / (12.0 * eta);
+            let k = rho * hm * hm * hm / (12.0 * eta);
+            self.k_half[i] = k;
             self.rhoh_half[i] = rho * hm;
+            if newton {
+                self.k_left[i] = k * (0.5 * self.drho[i] / rho - 0.5 * self.deta[i] / eta);
+                self.k_right[i] = k * (0.5 * self.drho[i + 1] / rho - 0.5 * self.deta[i + 1] / eta);
+            }
         }
-        let dx2 = self.dx * self.dx;
+        let dx = self.dx;
+        let dx2 = dx * dx;
         let u2 = 0.5 * prob.sliding_m_s;
         for i in 1..self.n - 1 {
             let km = self.k_half[i - 1];
             let kp = self.k_half[i];
-            self.lower[i] = -km;
-            self.diag[i] = km + kp;
-            self.upper[i] = -kp;
-            let f = -u2 * (self.rhoh_half[i] - self.rhoh_half[i - 1]) / self.dx
-                - self.rho[i] * prob.squeeze_m_s;
-            self.rhs[i] = f * dx2;
+            let f = -u2 * (self.rhoh_half[i] - self.rhoh_half[i - 1]) / dx - self.rho[i] * prob.squeeze_m_s;
+            let rhs = f * dx2;
+            if newton {
+                let p = &self.p;
+                let h_m = 0.5 * (h[i - 1] + h[i]);
+                let h_p = 0.5 * (h[i] + h[i + 1]);
+                let drhs_l = dx * u2 * h_m * 0.5 * self.drho[i - 1];
+                let drhs_c = -dx * u2 * (h_p - h_m) * 0.5 * self.drho[i] - dx2 * self.drho[i] * prob.squeeze_m_s;
+                let drhs_r = -dx * u2 * h_p * 0.5 * self.drho[i + 1];
+                let a = self.k_left[i - 1] * (p[i] - p[i - 1]) - km - drhs_l;
+                let b = self.k_right[i - 1] * (p[i] - p[i - 1]) + km + self.k_left[i] * (p[i] - p[i + 1]) + kp - drhs_c;
+                let c = self.k_right[i] * (p[i] - p[i + 1]) - kp - drhs_r;
+                let fi = km * (p[i] - p[i - 1]) + kp * (p[i] - p[i + 1]) - rhs;
+                self.lower[i] = a;
+                self.diag[i] = b;
+                self.upper[i] = c;
+                self.rhs[i] = a * p[i - 1] + b * p[i] + c * p[i + 1] - fi;
+            } else {
+                self.lower[i] = -km;
+                self.diag[i] = km + kp;
+                self.upper[i] = -kp;
+                self.rhs[i] = rhs;
+            }
         }
         let last = self.n - 1;
         self.rhs[0] = prob.p_top_pa;
