@@ -77,8 +77,10 @@ pub fn f2_polynomial(lambda: f64) -> (f64, f64) {
 }
 
 /// Exact F_n(λ) by composite Gauss–Legendre quadrature of
-/// (2π)^(−1/2) ∫_0^∞ t^n e^(−(t+λ)²/2) dt (t = s − λ), to about 1e−13
-/// absolute. Slow (used to build the tables and in tests).
+/// (2π)^(−1/2) ∫_0^∞ t^n e^(−(t+λ)²/2) dt (t = s − λ), written with t = u²
+/// as (2π)^(−1/2) ∫_0^∞ 2 u^(2n+1) e^(−(u²+λ)²/2) du so that the integrand
+/// is smooth at the origin for half-integer n; about 1e−14 absolute. Slow
+/// (used to build the tables and in tests).
 pub fn f_exact_quadrature(n: f64, lambda: f64) -> f64 {
     // Gauss–Legendre 10-point nodes and weights on [−1, 1].
     const X: [f64; 5] = [
@@ -95,18 +97,18 @@ pub fn f_exact_quadrature(n: f64, lambda: f64) -> f64 {
         0.149_451_349_150_580_6,
         0.066_671_344_308_688_1,
     ];
-    // The integrand is negligible beyond t + λ = 12 (e^(−72) ≈ 5e−32).
-    let t_end = (12.0 - lambda).max(1.0);
+    // The integrand is negligible beyond u² + λ = 12 (e^(−72) ≈ 5e−32).
+    let u_end = (12.0 - lambda).max(1.0).sqrt();
     let panels = 64;
-    let width = t_end / panels as f64;
+    let width = u_end / panels as f64;
+    let p = 2.0 * n + 1.0;
     let mut sum = 0.0;
     for k in 0..panels {
-        let a = k as f64 * width;
-        let mid = a + 0.5 * width;
+        let mid = (k as f64 + 0.5) * width;
         for i in 0..5 {
             for sgn in [-1.0, 1.0] {
-                let t = mid + sgn * 0.5 * width * X[i];
-                sum += W[i] * 0.5 * width * t.powf(n) * (-0.5 * (t + lambda).powi(2)).exp();
+                let u = mid + sgn * 0.5 * width * X[i];
+                sum += W[i] * 0.5 * width * 2.0 * u.powf(p) * (-0.5 * (u * u + lambda).powi(2)).exp();
             }
         }
     }

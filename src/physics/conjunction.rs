@@ -99,7 +99,7 @@ impl Conjunction {
         asperity: AsperityModel,
         boundary: BoundaryFriction,
     ) -> Self {
-        let solver = ReynoldsSolver::new(nodes_x, face_width_m);
+        let solver = ReynoldsSolver::clustered(nodes_x, face_width_m, profile.apex_m(face_width_m));
         let h_s = profile.sample(solver.nodes_m());
         let h = h_s.clone();
         Self {
@@ -151,12 +151,12 @@ impl Conjunction {
             rheology_iterations: st.rheology_iterations,
         })?;
         let n = self.h.len();
-        let dx = self.solver.dx_m();
+        let w = self.solver.weights_m();
         let mut w_a = 0.0;
         let mut dw_a = 0.0;
         let mut h_min = f64::INFINITY;
         for i in 0..n {
-            let wgt = if i == 0 || i == n - 1 { 0.5 * dx } else { dx };
+            let wgt = w[i];
             let h = self.h[i];
             h_min = h_min.min(h);
             let a = self.asperity.at(h);
@@ -179,24 +179,17 @@ impl Conjunction {
     /// same state.
     pub fn friction(&self, st: &StationState, loads: &mut StationLoads) {
         let n = self.h.len();
-        let dx = self.solver.dx_m();
-        let p = self.solver.pressure_pa();
+        let w = self.solver.weights_m();
         let eta = self.solver.viscosity_pa_s();
         let phi = self.solver.film_fraction();
         let mut ae = 0.0;
         let mut fv = 0.0;
         for i in 0..n {
-            let wgt = if i == 0 || i == n - 1 { 0.5 * dx } else { dx };
+            let wgt = w[i];
             let h = self.h[i];
             let frac = self.asperity.at(h).area_fraction.min(1.0);
             ae += wgt * frac;
-            let dpdx = if i == 0 {
-                (p[1] - p[0]) / dx
-            } else if i == n - 1 {
-                (p[n - 1] - p[n - 2]) / dx
-            } else {
-                (p[i + 1] - p[i - 1]) / (2.0 * dx)
-            };
+            let dpdx = self.solver.pressure_gradient_pa_m(i);
             let tau = -0.5 * h * dpdx + phi[i] * eta[i] * st.sliding_m_s / h;
             fv += wgt * tau * (1.0 - frac);
         }

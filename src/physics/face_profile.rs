@@ -45,6 +45,21 @@ impl FaceProfile {
         }
     }
 
+    /// Position of the profile's lowest point (m): the offset of a parabolic
+    /// barrel (clamped to the face), the lowest measured point otherwise.
+    pub fn apex_m(&self, face_width_m: f64) -> f64 {
+        let half = 0.5 * face_width_m;
+        match self {
+            Self::Parabolic { offset_m, .. } => offset_m.clamp(-half, half),
+            Self::Points { x_m, h_m } => x_m
+                .iter()
+                .zip(h_m)
+                .fold((0.0, f64::INFINITY), |acc, (&x, &h)| if h < acc.1 { (x, h) } else { acc })
+                .0
+                .clamp(-half, half),
+        }
+    }
+
     /// Samples the profile at the given nodes, shifted so that the sampled
     /// minimum is exactly zero: then `h_m` is the minimum film of a rigid,
     /// undeformed ring on that grid.

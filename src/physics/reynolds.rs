@@ -14,14 +14,15 @@
 //!
 //! # Discretisation
 //!
-//! Conservative finite volumes on `n` equally spaced nodes over
-//! x ∈ [−b/2, b/2]: the mass flux through the face between nodes i and i+1 is
-//! `q = −k (p_{i+1} − p_i)/Δx + (U/2)(ρh)_{i+½}` with `k = ρh³/(12η)` and
-//! `(ρh)_{i+½}` evaluated from the arithmetic means of the node values
-//! (central, second order). With the operator
-//! `(Lp)_i = [k_{i−½}(p_i − p_{i−1}) + k_{i+½}(p_i − p_{i+1})]/Δx²` (a
-//! symmetric M-matrix) the equation reads `Lp = f` with
-//! `f_i = −(U/2)((ρh)_{i+½} − (ρh)_{i−½})/Δx − ρ_i ∂h/∂t`.
+//! Conservative finite volumes on `n` nodes over x ∈ [−b/2, b/2] (uniform,
+//! or clustered smoothly around the profile apex): the mass flux between
+//! nodes i and i+1 is `q = −k (p_{i+1} − p_i)/Δx_{i+½} + (U/2)(ρh)_{i+½}`
+//! with `k = ρh³/(12η)` and `(ρh)_{i+½}` from the arithmetic means of the
+//! node values (central, second order on smooth grids). Mass balance of the
+//! control volume V_i = (Δx_{i−½} + Δx_{i+½})/2 gives, with the conductances
+//! g = k/Δx, the operator `(Lp)_i = g_{i−½}(p_i − p_{i−1}) + g_{i+½}(p_i − p_{i+1})`
+//! (a symmetric M-matrix) and `Lp = f`,
+//! `f_i = −(U/2)((ρh)_{i+½} − (ρh)_{i−½}) − V_i ρ_i ∂h/∂t`.
 //!
 //! # Cavitation as a complementarity problem
 //!
@@ -128,8 +129,11 @@ pub struct FilmSummary {
 #[derive(Debug, Clone)]
 pub struct ReynoldsSolver {
     n: usize,
-    dx: f64,
     x: Vec<f64>,
+    /// Interval lengths x_{i+1} − x_i (m).
+    dxh: Vec<f64>,
+    /// Control-volume (trapezoid) weights (m).
+    wgt: Vec<f64>,
     p: Vec<f64>,
     p_old: Vec<f64>,
     eta: Vec<f64>,
@@ -166,10 +170,57 @@ impl ReynoldsSolver {
         let n = n.max(3);
         let dx = b_m / (n - 1) as f64;
         let x = (0..n).map(|i| -0.5 * b_m + i as f64 * dx).collect();
+        Self::with_nodes(x)
+    }
+
+    /// A solver on nodes clustered smoothly around `centre_m` (the profile's
+    /// apex, where the film is thinnest and the pressure peaks): the node
+    /// density is 1 + a exp(−((x − x_c)/(b/6))²) with a = 3 (4× denser at the
+    /// apex), nodes equidistributed in its integral. Adjacent intervals
+    /// differ by a few per cent, so the scheme stays second order.
+    pub fn clustered(n: usize, b_m: f64, centre_m: f64) -> Self {
+        let n = n.max(3);
+        let m = 4000;
+        let a = 3.0;
+        let l = b_m / 6.0;
+        let xs: Vec<f64> = (0..=m).map(|k| -0.5 * b_m + b_m * k as f64 / m as f64).collect();
+        let dens = |x: f64| 1.0 + a * (-((x - centre_m) / l).powi(2)).exp();
+        let mut cum = vec![0.0; m + 1];
+        for k in 1..=m {
+            cum[k] = cum[k - 1] + 0.5 * (dens(xs[k - 1]) + dens(xs[k])) * (xs[k] - xs[k - 1]);
+        }
+        let total = cum[m];
+        let x = (0..n)
+            .map(|i| {
+                if i == 0 {
+                    return -0.5 * b_m;
+                }
+                if i == n - 1 {
+                    return 0.5 * b_m;
+                }
+                let target = total * i as f64 / (n - 1) as f64;
+                let k = cum.partition_point(|&c| c < target).clamp(1, m);
+                let t = (target - cum[k - 1]) / (cum[k] - cum[k - 1]);
+                xs[k - 1] + t * (xs[k] - xs[k - 1])
+            })
+            .collect();
+        Self::with_nodes(x)
+    }
+
+    /// A solver on the given strictly increasing nodes (m).
+    pub fn with_nodes(x: Vec<f64>) -> Self {
+        let n = x.len().max(3);
+        let dxh: Vec<f64> = x.windows(2).map(|w| w[1] - w[0]).collect();
+        let mut wgt = vec![0.0; n];
+        for (i, d) in dxh.iter().enumerate() {
+            wgt[i] += 0.5 * d;
+            wgt[i + 1] += 0.5 * d;
+        }
         Self {
             n,
-            dx,
             x,
+            dxh,
+            wgt,
             p: vec![0.0; n],
             p_old: vec![0.0; n],
             eta: vec![0.0; n],
@@ -199,9 +250,14 @@ impl ReynoldsSolver {
         &self.x
     }
 
-    /// Node spacing Δx (m).
-    pub fn dx_m(&self) -> f64 {
-        self.dx
+    /// Trapezoidal integration weights of the nodes (m).
+    pub fn weights_m(&self) -> &[f64] {
+        &self.wgt
+    }
+
+    /// Largest node spacing (m).
+    pub fn max_spacing_m(&self) -> f64 {
+        self.dxh.iter().copied().fold(0.0, f64::max)
     }
 
     /// Pressure at the nodes from the last solve (Pa).
@@ -222,7 +278,7 @@ impl ReynoldsSolver {
     /// Lubricant-filled fraction of the gap at the nodes from the last solve:
     /// 1 in the full film; h_rupture/h in a cavitated zone (Swift–Stieber:
     /// the Couette flux through the zone equals the flux at its upstream,
-    /// rupture boundary).
+    /// rupture boundary, located between nodes to second order).
     pub fn film_fraction(&self) -> &[f64] {
         &self.film_fraction
     }
@@ -319,7 +375,7 @@ impl ReynoldsSolver {
         summary.dload_dshift = self.sensitivity(prob);
         summary.p_max_pa = self.p.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         summary.cavitated_nodes = self.active.iter().filter(|&&a| a).count();
-        self.compute_film_fraction(prob);
+        self.compute_film_fraction(prob, p_c);
         Ok(summary)
     }
 
@@ -359,7 +415,8 @@ impl ReynoldsSolver {
             let hm = 0.5 * (h[i] + h[i + 1]);
             let rho = 0.5 * (self.rho[i] + self.rho[i + 1]);
             let eta = 0.5 * (self.eta[i] + self.eta[i + 1]);
-            let k = rho * hm * hm * hm / (12.0 * eta);
+            // Conductance of the interval: k / (x_{i+1} − x_i).
+            let k = rho * hm * hm * hm / (12.0 * eta) / self.dxh[i];
             self.k_half[i] = k;
             self.rhoh_half[i] = rho * hm;
             if newton {
@@ -367,21 +424,19 @@ impl ReynoldsSolver {
                 self.k_right[i] = k * (0.5 * self.drho[i + 1] / rho - 0.5 * self.deta[i + 1] / eta);
             }
         }
-        let dx = self.dx;
-        let dx2 = dx * dx;
         let u2 = 0.5 * prob.sliding_m_s;
         for i in 1..self.n - 1 {
             let km = self.k_half[i - 1];
             let kp = self.k_half[i];
-            let f = -u2 * (self.rhoh_half[i] - self.rhoh_half[i - 1]) / dx - self.rho[i] * prob.squeeze_m_s;
-            let rhs = f * dx2;
+            let vol = self.wgt[i];
+            let rhs = -u2 * (self.rhoh_half[i] - self.rhoh_half[i - 1]) - vol * self.rho[i] * prob.squeeze_m_s;
             if newton {
                 let p = &self.p;
                 let h_m = 0.5 * (h[i - 1] + h[i]);
                 let h_p = 0.5 * (h[i] + h[i + 1]);
-                let drhs_l = dx * u2 * h_m * 0.5 * self.drho[i - 1];
-                let drhs_c = -dx * u2 * (h_p - h_m) * 0.5 * self.drho[i] - dx2 * self.drho[i] * prob.squeeze_m_s;
-                let drhs_r = -dx * u2 * h_p * 0.5 * self.drho[i + 1];
+                let drhs_l = u2 * h_m * 0.5 * self.drho[i - 1];
+                let drhs_c = -u2 * (h_p - h_m) * 0.5 * self.drho[i] - vol * self.drho[i] * prob.squeeze_m_s;
+                let drhs_r = -u2 * h_p * 0.5 * self.drho[i + 1];
                 let a = self.k_left[i - 1] * (p[i] - p[i - 1]) - km - drhs_l;
                 let b = self.k_right[i - 1] * (p[i] - p[i - 1]) + km + self.k_left[i] * (p[i] - p[i + 1]) + kp - drhs_c;
                 let c = self.k_right[i] * (p[i] - p[i + 1]) - kp - drhs_r;
@@ -463,7 +518,6 @@ impl ReynoldsSolver {
     fn sensitivity(&mut self, prob: &FilmProblem<'_>) -> f64 {
         let n = self.n;
         let h = prob.h_m;
-        let dx2 = self.dx * self.dx;
         let u2 = 0.5 * prob.sliding_m_s;
         // Reuse rhs for the sensitivity right-hand side; the pressure stays.
         let mut rhs_s = std::mem::take(&mut self.rhs);
@@ -474,9 +528,9 @@ impl ReynoldsSolver {
             let dk_p = 3.0 * self.k_half[i] / hm_plus;
             let rho_m = self.rhoh_half[i - 1] / hm_minus;
             let rho_p = self.rhoh_half[i] / hm_plus;
-            let df = -u2 * (rho_p - rho_m) / self.dx - self.rho[i] * prob.dsqueeze_dshift_1_s;
+            let df = -u2 * (rho_p - rho_m) - self.wgt[i] * self.rho[i] * prob.dsqueeze_dshift_1_s;
             let dlp = dk_m * (self.p[i] - self.p[i - 1]) + dk_p * (self.p[i] - self.p[i + 1]);
-            rhs_s[i] = df * dx2 - dlp;
+            rhs_s[i] = df - dlp;
         }
         rhs_s[0] = 0.0;
         rhs_s[n - 1] = 0.0;
@@ -504,54 +558,74 @@ impl ReynoldsSolver {
         v
     }
 
-    fn compute_film_fraction(&mut self, prob: &FilmProblem<'_>) {
+    /// Film at the rupture point between the last full-film node `f` and the
+    /// first cavitated node `c` (`g` the node before `f`, upstream): with
+    /// p = p_c and ∂p/∂x = 0 there, p − p_c ≈ ½ p'' (x − x_r)², so the two
+    /// upstream pressures locate x_r to second order; the film there is
+    /// interpolated linearly between f and c.
+    fn rupture_film(&self, h: &[f64], g: Option<usize>, f: usize, c: usize, p_c: f64) -> f64 {
+        let (x, p) = (&self.x, &self.p);
+        let Some(g) = g else { return h[f] };
+        let (df, dg) = (p[f] - p_c, p[g] - p_c);
+        if !(df > 0.0 && dg > df) {
+            return h[f];
+        }
+        let r = (dg / df).sqrt();
+        let xr = ((r * x[f] - x[g]) / (r - 1.0)).clamp(x[f].min(x[c]), x[f].max(x[c]));
+        let t = (xr - x[f]) / (x[c] - x[f]);
+        h[f] + t * (h[c] - h[f])
+    }
+
+    fn compute_film_fraction(&mut self, prob: &FilmProblem<'_>, p_c: f64) {
         let n = self.n;
         let h = prob.h_m;
-        self.film_fraction.iter_mut().for_each(|v| *v = 1.0);
+        let mut frac = std::mem::take(&mut self.film_fraction);
+        frac.iter_mut().for_each(|v| *v = 1.0);
         let u = prob.sliding_m_s;
-        if u == 0.0 {
-            return;
-        }
-        if u > 0.0 {
-            // Flow towards +x: each cavitated zone ruptures at its left end.
-            let mut h_rup = None;
-            for i in 0..n {
+        if u != 0.0 {
+            // Flow runs towards +x for U > 0: each cavitated zone ruptures at
+            // its upstream end.
+            let order: Vec<usize> = if u > 0.0 { (0..n).collect() } else { (0..n).rev().collect() };
+            let mut h_rup: Option<f64> = None;
+            for (k, &i) in order.iter().enumerate() {
                 if self.active[i] {
-                    let hr = *h_rup.get_or_insert(h[i.saturating_sub(1)]);
-                    self.film_fraction[i] = (hr / h[i]).min(1.0);
+                    let hr = match h_rup {
+                        Some(v) => v,
+                        None => {
+                            let v = if k >= 1 {
+                                let g = if k >= 2 { Some(order[k - 2]) } else { None };
+                                self.rupture_film(h, g, order[k - 1], i, p_c)
+                            } else {
+                                h[i]
+                            };
+                            h_rup = Some(v);
+                            v
+                        }
+                    };
+                    frac[i] = (hr / h[i]).min(1.0);
                 } else {
                     h_rup = None;
                 }
             }
-        } else {
-            let mut h_rup = None;
-            for i in (0..n).rev() {
-                if self.active[i] {
-                    let hr = *h_rup.get_or_insert(h[(i + 1).min(n - 1)]);
-                    self.film_fraction[i] = (hr / h[i]).min(1.0);
-                } else {
-                    h_rup = None;
-                }
-            }
         }
+        self.film_fraction = frac;
     }
 
     /// Trapezoidal ∫ v dx over the face.
     pub fn integrate(&self, v: &[f64]) -> f64 {
-        let n = self.n;
-        let inner: f64 = v[1..n - 1].iter().sum();
-        self.dx * (inner + 0.5 * (v[0] + v[n - 1]))
+        v.iter().zip(&self.wgt).map(|(a, w)| a * w).sum()
     }
 
     /// Central-difference ∂p/∂x at node i (one-sided at the edges) (Pa/m).
     pub fn pressure_gradient_pa_m(&self, i: usize) -> f64 {
         let n = self.n;
+        let x = &self.x;
         if i == 0 {
-            (self.p[1] - self.p[0]) / self.dx
+            (self.p[1] - self.p[0]) / (x[1] - x[0])
         } else if i == n - 1 {
-            (self.p[n - 1] - self.p[n - 2]) / self.dx
+            (self.p[n - 1] - self.p[n - 2]) / (x[n - 1] - x[n - 2])
         } else {
-            (self.p[i + 1] - self.p[i - 1]) / (2.0 * self.dx)
+            (self.p[i + 1] - self.p[i - 1]) / (x[i + 1] - x[i - 1])
         }
     }
 }

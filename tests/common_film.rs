@@ -1,0 +1,34 @@
+//! Shared helpers of the film tests (included with `mod common_film;`).
+#![allow(dead_code)]
+
+use ringlab::physics::lubricant::{Lubricant, RheologyAt};
+use ringlab::physics::reynolds::FilmProblem;
+
+/// An oil at its reference state: η = 10 mPa·s exactly at ambient pressure.
+pub fn rheology() -> RheologyAt {
+    Lubricant {
+        viscosity_pa_s: 0.010,
+        density_kg_m3: 806.0,
+        reference_temp_k: 383.15,
+        pressure_viscosity_1_pa: 2e-8,
+        temperature_viscosity_1_k: 0.04,
+        thermal_expansion_1_k: 6.4e-4,
+    }
+    .at_temperature(383.15)
+}
+
+/// An isoviscous, incompressible problem.
+pub fn problem<'a>(h: &'a [f64], u: f64, squeeze: f64, p_top: f64, p_bot: f64, p_cav: f64) -> FilmProblem<'a> {
+    FilmProblem {
+        h_m: h,
+        squeeze_m_s: squeeze,
+        dsqueeze_dshift_1_s: 0.0,
+        sliding_m_s: u,
+        p_top_pa: p_top,
+        p_bot_pa: p_bot,
+        p_cav_pa: p_cav,
+        rheology: rheology(),
+        piezo: false,
+        rheology_iterations: 0,
+    }
+}
