@@ -3,11 +3,17 @@
 //! - [`physics`]: the relations of the ring–liner model (no UI dependency);
 //! - [`model`]: parameters, ring models and the resumable cycle stepper;
 //! - [`preset`]: preset files and their validation;
-//! - [`output`]: CSV and JSON writers of results.
+//! - [`output`]: CSV and JSON writers of results;
+//! - `cli`: the command line (native only).
+
+// Index loops over neighbouring nodes (i−1, i, i+1) are the clearest form
+// of the stencils in the numerical kernels.
+#![allow(clippy::needless_range_loop)]
 
 pub mod model;
 pub mod output;
 pub mod physics;
 pub mod preset;
+
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;

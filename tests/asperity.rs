@@ -2,12 +2,26 @@
 //! functions. The exact F_n against closed forms at λ = 0 and an
 //! independent quadrature; the seed polynomials against the exact values.
 
-use ringlab::physics::asperity::{f2_exact, f2_polynomial, f52_exact, f52_polynomial, f_exact_quadrature, AsperityModel, GtFunctions};
+use ringlab::physics::asperity::{
+    f2_exact, f2_polynomial, f52_exact, f52_polynomial, f_exact_quadrature, AsperityModel,
+    GtFunctions,
+};
 
 /// Independent reference: adaptive Simpson on s ∈ [λ, λ + 14] of
 /// (2π)^(−1/2) (s − λ)^n e^(−s²/2).
 fn simpson_ref(n: f64, lambda: f64) -> f64 {
-    fn adapt(f: &dyn Fn(f64) -> f64, a: f64, b: f64, fa: f64, fm: f64, fb: f64, whole: f64, tol: f64, depth: u32) -> f64 {
+    #[allow(clippy::too_many_arguments)]
+    fn adapt(
+        f: &dyn Fn(f64) -> f64,
+        a: f64,
+        b: f64,
+        fa: f64,
+        fm: f64,
+        fb: f64,
+        whole: f64,
+        tol: f64,
+        depth: u32,
+    ) -> f64 {
         let m = 0.5 * (a + b);
         let lm = 0.5 * (a + m);
         let rm = 0.5 * (m + b);
@@ -18,9 +32,12 @@ fn simpson_ref(n: f64, lambda: f64) -> f64 {
         if depth == 0 || (left + right - whole).abs() < 15.0 * tol {
             return left + right + (left + right - whole) / 15.0;
         }
-        adapt(f, a, m, fa, flm, fm, left, tol / 2.0, depth - 1) + adapt(f, m, b, fm, frm, fb, right, tol / 2.0, depth - 1)
+        adapt(f, a, m, fa, flm, fm, left, tol / 2.0, depth - 1)
+            + adapt(f, m, b, fm, frm, fb, right, tol / 2.0, depth - 1)
     }
-    let f = |s: f64| (s - lambda).max(0.0).powf(n) * (-0.5 * s * s).exp() / (2.0 * std::f64::consts::PI).sqrt();
+    let f = |s: f64| {
+        (s - lambda).max(0.0).powf(n) * (-0.5 * s * s).exp() / (2.0 * std::f64::consts::PI).sqrt()
+    };
     let (a, b) = (lambda, lambda.max(0.0) + 14.0);
     let m = 0.5 * (a + b);
     let whole = (b - a) / 6.0 * (f(a) + 4.0 * f(m) + f(b));
@@ -32,8 +49,16 @@ fn closed_forms_at_zero() {
     // F_2(0) = 1/2 and F_5/2(0) = 2^(3/4) Γ(7/4) / sqrt(2π) = 0.616634...
     let gamma_7_4 = 0.919_062_526_848_882_9; // Γ(1.75)
     let f52_0 = 2f64.powf(0.75) * gamma_7_4 / (2.0 * std::f64::consts::PI).sqrt();
-    assert!((f_exact_quadrature(2.0, 0.0) - 0.5).abs() < 1e-12, "{}", f_exact_quadrature(2.0, 0.0));
-    assert!((f_exact_quadrature(2.5, 0.0) - f52_0).abs() < 1e-12, "{} vs {f52_0}", f_exact_quadrature(2.5, 0.0));
+    assert!(
+        (f_exact_quadrature(2.0, 0.0) - 0.5).abs() < 1e-12,
+        "{}",
+        f_exact_quadrature(2.0, 0.0)
+    );
+    assert!(
+        (f_exact_quadrature(2.5, 0.0) - f52_0).abs() < 1e-12,
+        "{} vs {f52_0}",
+        f_exact_quadrature(2.5, 0.0)
+    );
     assert!((f2_exact(0.0).0 - 0.5).abs() < 1e-10);
     assert!((f52_exact(0.0).0 - f52_0).abs() < 1e-10);
     assert!((f52_0 - 0.61663).abs() < 5e-6, "{f52_0}");
@@ -46,7 +71,10 @@ fn exact_against_independent_quadrature() {
         for n in [2.0, 2.5] {
             let a = f_exact_quadrature(n, l);
             let b = simpson_ref(n, l);
-            assert!((a - b).abs() < 1e-11 + 1e-9 * b, "n = {n}, λ = {l}: {a} vs {b}");
+            assert!(
+                (a - b).abs() < 1e-11 + 1e-9 * b,
+                "n = {n}, λ = {l}: {a} vs {b}"
+            );
         }
     }
 }
@@ -73,12 +101,19 @@ fn polynomials_against_exact() {
     let mut worst_abs = 0.0_f64;
     for i in 0..=220 {
         let l = 0.01 * i as f64;
-        for (poly, exact) in [(f52_polynomial(l).0, f52_exact(l).0), (f2_polynomial(l).0, f2_exact(l).0)] {
+        for (poly, exact) in [
+            (f52_polynomial(l).0, f52_exact(l).0),
+            (f2_polynomial(l).0, f2_exact(l).0),
+        ] {
             let abs = (poly - exact).abs();
             worst_abs = worst_abs.max(abs);
             assert!(abs < 0.003, "λ = {l}: polynomial {poly}, exact {exact}");
             if l <= 1.4 {
-                assert!(abs / exact < 0.02, "λ = {l}: polynomial {poly}, exact {exact}, {:.2} %", 100.0 * abs / exact);
+                assert!(
+                    abs / exact < 0.02,
+                    "λ = {l}: polynomial {poly}, exact {exact}, {:.2} %",
+                    100.0 * abs / exact
+                );
             }
         }
     }
@@ -86,14 +121,21 @@ fn polynomials_against_exact() {
     // Beyond the fits' range they fall well below the exact values
     // (about 22–28 % low at λ = 2 per PHYSICS.md).
     let low = 1.0 - f52_polynomial(2.0).0 / f52_exact(2.0).0;
-    assert!(low > 0.15 && low < 0.35, "F5/2 polynomial is {:.1} % low at λ = 2", 100.0 * low);
+    assert!(
+        low > 0.15 && low < 0.35,
+        "F5/2 polynomial is {:.1} % low at λ = 2",
+        100.0 * low
+    );
 }
 
 #[test]
 fn polynomials_clamped_and_cut_off() {
     for i in 0..1000 {
         let l = 0.003 * i as f64;
-        assert!(f52_polynomial(l).0 >= 0.0 && f2_polynomial(l).0 >= 0.0, "negative at λ = {l}");
+        assert!(
+            f52_polynomial(l).0 >= 0.0 && f2_polynomial(l).0 >= 0.0,
+            "negative at λ = {l}"
+        );
     }
     assert_eq!(f52_polynomial(2.23).0, 0.0);
     assert_eq!(f2_polynomial(2.3).0, 0.0);
@@ -112,6 +154,11 @@ fn asperity_pressure_formula() {
         functions: GtFunctions::Exact,
     };
     let p = m.at(0.0).pressure_pa;
-    let expect = 16.0 * 2f64.sqrt() / 15.0 * std::f64::consts::PI * 0.00369f64.powi(2) * 0.0854f64.sqrt() * e * f52_exact(0.0).0;
+    let expect = 16.0 * 2f64.sqrt() / 15.0
+        * std::f64::consts::PI
+        * 0.00369f64.powi(2)
+        * 0.0854f64.sqrt()
+        * e
+        * f52_exact(0.0).0;
     assert!(((p - expect) / expect).abs() < 1e-6, "{p} vs {expect}");
 }

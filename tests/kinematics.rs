@@ -18,7 +18,12 @@ fn velocity_is_minus_ds_dt() {
         let dphi = k.omega_rad_s * dt;
         let ds_dt = (k.displacement_m(phi + dphi) - k.displacement_m(phi - dphi)) / (2.0 * dt);
         let u = k.sliding_velocity_m_s(phi);
-        assert!((u + ds_dt).abs() < 1e-6, "φ = {:.0}°: U = {u}, −ds/dt = {}", phi.to_degrees(), -ds_dt);
+        assert!(
+            (u + ds_dt).abs() < 1e-6,
+            "φ = {:.0}°: U = {u}, −ds/dt = {}",
+            phi.to_degrees(),
+            -ds_dt
+        );
     }
 }
 
@@ -42,10 +47,16 @@ fn acceleration_is_second_derivative() {
     for i in 0..36 {
         let phi = (i as f64 * 20.0 - 360.0).to_radians();
         let dphi = k.omega_rad_s * dt;
-        let a_num = (k.displacement_m(phi + dphi) - 2.0 * k.displacement_m(phi) + k.displacement_m(phi - dphi)) / (dt * dt);
+        let a_num = (k.displacement_m(phi + dphi) - 2.0 * k.displacement_m(phi)
+            + k.displacement_m(phi - dphi))
+            / (dt * dt);
         let a = k.piston_acceleration_m_s2(phi);
         // Peak acceleration here ~ 7e3 m/s²; the difference quotient has
         // round-off ~ 1e-16·0.06/1e-12 ≈ 6 m/s²: compare to 1e-2 relative of the peak.
-        assert!((a - a_num).abs() < 70.0, "φ = {:.0}°: {a} vs {a_num}", phi.to_degrees());
+        assert!(
+            (a - a_num).abs() < 70.0,
+            "φ = {:.0}°: {a} vs {a_num}",
+            phi.to_degrees()
+        );
     }
 }

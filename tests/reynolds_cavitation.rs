@@ -23,7 +23,13 @@ fn h(x: f64) -> f64 {
 /// by composite Gauss–Legendre (5 points × 2000 panels) of p' = 6ηU(h − h_r)/h³.
 fn integrate_to(p_in: f64, x_r: f64, x: f64) -> f64 {
     let hr = h(x_r);
-    let g = [(-0.906_179_845_938_664, 0.236_926_885_056_189), (-0.538_469_310_105_683, 0.478_628_670_499_366), (0.0, 0.568_888_888_888_889), (0.538_469_310_105_683, 0.478_628_670_499_366), (0.906_179_845_938_664, 0.236_926_885_056_189)];
+    let g = [
+        (-0.906_179_845_938_664, 0.236_926_885_056_189),
+        (-0.538_469_310_105_683, 0.478_628_670_499_366),
+        (0.0, 0.568_888_888_888_889),
+        (0.538_469_310_105_683, 0.478_628_670_499_366),
+        (0.906_179_845_938_664, 0.236_926_885_056_189),
+    ];
     let a = -0.5 * B;
     let panels = 2000;
     let w = (x - a) / panels as f64;
@@ -44,7 +50,12 @@ fn shooting(p_in: f64, p_c: f64) -> (f64, f64) {
     // p(x_r; x_r) − p_c changes sign on (0, b/2): bisection to 1e−13 m.
     let f = |xr: f64| integrate_to(p_in, xr, xr) - p_c;
     let (mut lo, mut hi) = (1e-9, 0.5 * B);
-    assert!(f(lo) > 0.0 && f(hi) < 0.0, "no rupture inside the face: {} {}", f(lo), f(hi));
+    assert!(
+        f(lo) > 0.0 && f(hi) < 0.0,
+        "no rupture inside the face: {} {}",
+        f(lo),
+        f(hi)
+    );
     for _ in 0..60 {
         let m = 0.5 * (lo + hi);
         if f(m) > 0.0 {
@@ -61,7 +72,13 @@ fn shooting(p_in: f64, p_c: f64) -> (f64, f64) {
     let mut load = 0.0;
     for k in 0..=n {
         let x = a + k as f64 * w;
-        let wt = if k == 0 || k == n { 1.0 } else if k % 2 == 1 { 4.0 } else { 2.0 };
+        let wt = if k == 0 || k == n {
+            1.0
+        } else if k % 2 == 1 {
+            4.0
+        } else {
+            2.0
+        };
         load += wt * integrate_to(p_in, xr, x);
     }
     load *= w / 3.0;
@@ -72,7 +89,9 @@ fn shooting(p_in: f64, p_c: f64) -> (f64, f64) {
 fn ringlab_solve(n: usize, p_in: f64, p_c: f64) -> (f64, f64) {
     let mut s = ReynoldsSolver::new(n, B);
     let hh: Vec<f64> = s.nodes_m().iter().map(|&x| h(x)).collect();
-    let r = s.solve(&problem(&hh, U, 0.0, p_in, p_c, p_c)).expect("solve");
+    let r = s
+        .solve(&problem(&hh, U, 0.0, p_in, p_c, p_c))
+        .expect("solve");
     // First cavitated node downstream of the minimum.
     let xr = s
         .nodes_m()
@@ -120,14 +139,19 @@ fn parabolic_ring_pressurised_inlet() {
 fn exit_slope_ratio(n: usize) -> f64 {
     let mut s = ReynoldsSolver::new(n, B);
     let hh: Vec<f64> = s.nodes_m().iter().map(|&x| h(x)).collect();
-    s.solve(&problem(&hh, U, -2e-4, 2e5, 1e5, 0.0)).expect("solve");
+    s.solve(&problem(&hh, U, -2e-4, 2e5, 1e5, 0.0))
+        .expect("solve");
     let p = s.pressure_pa();
     let pmax = p.iter().copied().fold(0.0, f64::max);
     assert!(p.iter().all(|&v| v >= -1e-9 * pmax), "negative pressure");
     let x = s.nodes_m();
     let slope = |i: usize| (p[i + 1] - p[i]) / (x[i + 1] - x[i]);
     let max_slope = (0..n - 1).map(|i| slope(i).abs()).fold(0.0, f64::max);
-    let first = s.cavitated().iter().position(|&c| c).expect("cavitated zone");
+    let first = s
+        .cavitated()
+        .iter()
+        .position(|&c| c)
+        .expect("cavitated zone");
     slope(first - 2).abs() / max_slope
 }
 

@@ -27,9 +27,17 @@ fn slider_load(ha: f64, hb: f64, u: f64) -> f64 {
 
 fn solve_slider(n: usize, ha: f64, hb: f64, u: f64) -> (f64, Vec<f64>, Vec<f64>) {
     let mut s = ReynoldsSolver::new(n, B);
-    let h: Vec<f64> = s.nodes_m().iter().map(|x| ha + (hb - ha) * (x + 0.5 * B) / B).collect();
+    let h: Vec<f64> = s
+        .nodes_m()
+        .iter()
+        .map(|x| ha + (hb - ha) * (x + 0.5 * B) / B)
+        .collect();
     let r = s.solve(&problem(&h, u, 0.0, 0.0, 0.0, 0.0)).expect("solve");
-    (r.load_n_per_m, s.nodes_m().to_vec(), s.pressure_pa().to_vec())
+    (
+        r.load_n_per_m,
+        s.nodes_m().to_vec(),
+        s.pressure_pa().to_vec(),
+    )
 }
 
 #[test]
@@ -68,16 +76,24 @@ fn parallel_plate_squeeze() {
     let hdot = -1e-3;
     let mut s = ReynoldsSolver::new(n, B);
     let h = vec![h0; n];
-    let r = s.solve(&problem(&h, 0.0, hdot, 0.0, 0.0, -1e12)).expect("solve");
+    let r = s
+        .solve(&problem(&h, 0.0, hdot, 0.0, 0.0, -1e12))
+        .expect("solve");
     let exact = -ETA * B.powi(3) * hdot / h0.powi(3);
     let rel = (r.load_n_per_m - exact) / exact;
-    println!("squeeze load {} N/m, exact {exact} N/m, rel. error {rel:.2e}", r.load_n_per_m);
+    println!(
+        "squeeze load {} N/m, exact {exact} N/m, rel. error {rel:.2e}",
+        r.load_n_per_m
+    );
     // The pressure is quadratic, reproduced exactly by the 3-point scheme;
     // the trapezoidal load has error (Δx/b)²/2 ≈ 3e-6.
     assert!(rel.abs() < 1e-5);
     for (x, p) in s.nodes_m().iter().zip(s.pressure_pa()) {
         let pe = 6.0 * ETA * (-hdot) / h0.powi(3) * (0.25 * B * B - x * x);
-        assert!((p - pe).abs() < 1e-8 * pe.abs().max(1.0), "x = {x}: {p} vs {pe}");
+        assert!(
+            (p - pe).abs() < 1e-8 * pe.abs().max(1.0),
+            "x = {x}: {p} vs {pe}"
+        );
     }
 }
 
@@ -88,7 +104,9 @@ fn separating_squeeze_cavitates() {
     let n = 101;
     let mut s = ReynoldsSolver::new(n, B);
     let h = vec![1e-6; n];
-    let r = s.solve(&problem(&h, 0.0, 1e-3, 1e5, 1e5, 1e5)).expect("solve");
+    let r = s
+        .solve(&problem(&h, 0.0, 1e-3, 1e5, 1e5, 1e5))
+        .expect("solve");
     assert_eq!(r.cavitated_nodes, n - 2);
     assert!(s.pressure_pa().iter().all(|&p| (p - 1e5).abs() < 1e-6));
 }
@@ -99,7 +117,11 @@ fn separating_squeeze_cavitates() {
 fn load_sensitivity_matches_finite_difference() {
     let n = 201;
     let mut s = ReynoldsSolver::new(n, B);
-    let hs: Vec<f64> = s.nodes_m().iter().map(|x| 8e-6 * (x / (0.5 * B)).powi(2)).collect();
+    let hs: Vec<f64> = s
+        .nodes_m()
+        .iter()
+        .map(|x| 8e-6 * (x / (0.5 * B)).powi(2))
+        .collect();
     let c = 1e-6;
     let dsq = 1.5 / 1e-4;
     let run = |s: &mut ReynoldsSolver, shift: f64| {
@@ -113,6 +135,9 @@ fn load_sensitivity_matches_finite_difference() {
     let lp = run(&mut s, d).load_n_per_m;
     let lm = run(&mut s, -d).load_n_per_m;
     let fd = (lp - lm) / (2.0 * d);
-    println!("dW/dδ = {:.6e}, finite difference {fd:.6e}", r0.dload_dshift);
+    println!(
+        "dW/dδ = {:.6e}, finite difference {fd:.6e}",
+        r0.dload_dshift
+    );
     assert!(((r0.dload_dshift - fd) / fd).abs() < 1e-3);
 }

@@ -11,7 +11,11 @@ const B: f64 = 1.15e-3;
 
 fn load(n: usize, h0: f64, u: f64, squeeze: f64, p_top: f64) -> f64 {
     let mut s = ReynoldsSolver::clustered(n, B, 0.0);
-    let h: Vec<f64> = s.nodes_m().iter().map(|x| h0 + 8e-6 * (x / (0.5 * B)).powi(2)).collect();
+    let h: Vec<f64> = s
+        .nodes_m()
+        .iter()
+        .map(|x| h0 + 8e-6 * (x / (0.5 * B)).powi(2))
+        .collect();
     let rheo = Lubricant {
         viscosity_pa_s: 0.010,
         density_kg_m3: 806.0,
@@ -42,7 +46,7 @@ fn load(n: usize, h0: f64, u: f64, squeeze: f64, p_top: f64) -> f64 {
 #[test]
 fn default_grid_is_converged() {
     let cases = [
-        (5e-6, 6.5, 0.0, 1e5),      // mid-stroke, thick film
+        (5e-6, 6.5, 0.0, 1e5),       // mid-stroke, thick film
         (1e-6, 4.0, -1e-4, 10e5),    // approaching TDC
         (0.2e-6, 0.5, -2e-4, 25e5),  // near firing TDC, mixed regime
         (0.2e-6, -0.5, -2e-4, 25e5), // reversed sliding

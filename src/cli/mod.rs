@@ -37,11 +37,18 @@ where
         Ok(c) => c,
         Err(e) => {
             // --help and --version are not errors.
-            if matches!(e.kind(), clap::error::ErrorKind::DisplayHelp | clap::error::ErrorKind::DisplayVersion) {
+            if matches!(
+                e.kind(),
+                clap::error::ErrorKind::DisplayHelp | clap::error::ErrorKind::DisplayVersion
+            ) {
                 print!("{e}");
                 return Ok(());
             }
-            return Err(anyhow::anyhow!("{}", e.render().to_string().trim_end()));
+            let text = e.render().to_string();
+            return Err(anyhow::anyhow!(
+                "{}",
+                text.trim_end().trim_start_matches("error: ")
+            ));
         }
     };
     match cli.command {

@@ -21,7 +21,7 @@ pub struct RunArgs {
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Also write DIR/fields.csv at these crank angles (deg, comma-separated), or "all".
-    #[arg(long, value_name = "ANGLES")]
+    #[arg(long, value_name = "ANGLES", allow_hyphen_values = true)]
     pub fields: Option<String>,
     /// Print nothing but errors.
     #[arg(long, short)]
@@ -54,7 +54,10 @@ pub(crate) fn solve_verbose(mut stepper: CycleStepper, quiet: bool) -> anyhow::R
             StepStatus::CycleDone { cycle, residual } => {
                 if !quiet {
                     if residual.is_finite() {
-                        eprintln!("cycle {cycle}: h_m changed by {:.2e} from the previous cycle", residual);
+                        eprintln!(
+                            "cycle {cycle}: h_m changed by {:.2e} from the previous cycle",
+                            residual
+                        );
                     } else {
                         eprintln!("cycle {cycle}: done (start-up)");
                     }
@@ -77,7 +80,9 @@ fn stem(preset: &str) -> String {
 
 /// Writes files into `dir` atomically; on a failure removes what this call wrote.
 pub(crate) fn write_outputs(dir: &Path, files: &[(&str, String)]) -> anyhow::Result<()> {
-    std::fs::create_dir_all(dir).map_err(|e| anyhow::anyhow!("{}: cannot create the output directory: {e}", dir.display()))?;
+    std::fs::create_dir_all(dir).map_err(|e| {
+        anyhow::anyhow!("{}: cannot create the output directory: {e}", dir.display())
+    })?;
     let mut written = Vec::new();
     for (name, text) in files {
         let path = dir.join(name);
@@ -97,10 +102,9 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
     let capture = a.fields.as_deref().map(parse_fields).transpose()?;
     let (_lp, params) = super::load_params(&a.preset, a.model.as_deref(), &a.sets)?;
     let model = params.model;
-    let dir = a
-        .out
-        .clone()
-        .unwrap_or_else(|| PathBuf::from("out").join(format!("{}-{}", stem(&a.preset), model.as_str())));
+    let dir = a.out.clone().unwrap_or_else(|| {
+        PathBuf::from("out").join(format!("{}-{}", stem(&a.preset), model.as_str()))
+    });
     let mut stepper = CycleStepper::new(params.clone())?;
     if let Some(c) = capture.clone() {
         stepper.set_field_capture(c);
@@ -118,7 +122,14 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
     write_outputs(&dir, &files)?;
     if !a.quiet {
         print_report(&result, &params);
-        println!("wrote {}", files.iter().map(|(n, _)| dir.join(n).display().to_string()).collect::<Vec<_>>().join(", "));
+        println!(
+            "wrote {}",
+            files
+                .iter()
+                .map(|(n, _)| dir.join(n).display().to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
     }
     Ok(())
 }
@@ -133,10 +144,19 @@ fn print_report(r: &CycleResult, p: &crate::model::Params) {
         s.steps_per_cycle,
         p.numerics.nodes_x
     );
-    let header: Vec<String> = ["crank_deg", "p_chamber_bar", "U_m_s", "h_min_um", "lambda", "W_asp_N", "f_total_N", "P_fric_W"]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
+    let header: Vec<String> = [
+        "crank_deg",
+        "p_chamber_bar",
+        "U_m_s",
+        "h_min_um",
+        "lambda",
+        "W_asp_N",
+        "f_total_N",
+        "P_fric_W",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
     let every = (30.0 / p.numerics.crank_step_deg).round().max(1.0) as usize;
     let rows: Vec<Vec<String>> = r
         .frames

@@ -49,10 +49,14 @@ pub fn summary_columns(s: &Summary) -> Vec<(&'static str, f64)> {
 pub fn sweep(a: &SweepArgs) -> anyhow::Result<()> {
     let mut axes: Vec<(String, Vec<String>)> = Vec::new();
     for v in &a.vary {
-        let (k, vals) = v
-            .split_once('=')
-            .ok_or_else(|| anyhow::anyhow!("--vary {v}: expected key=v1,v2,... e.g. engine.speed_rpm=3000,4000"))?;
-        let vals: Vec<String> = vals.split(',').map(|s| s.trim().to_string()).filter(|s| !s.is_empty()).collect();
+        let (k, vals) = v.split_once('=').ok_or_else(|| {
+            anyhow::anyhow!("--vary {v}: expected key=v1,v2,... e.g. engine.speed_rpm=3000,4000")
+        })?;
+        let vals: Vec<String> = vals
+            .split(',')
+            .map(|s| s.trim().to_string())
+            .filter(|s| !s.is_empty())
+            .collect();
         if vals.is_empty() {
             anyhow::bail!("--vary {v}: no values given");
         }
@@ -85,9 +89,14 @@ pub fn sweep(a: &SweepArgs) -> anyhow::Result<()> {
         .into_par_iter()
         .map(|(case, params)| {
             let t0 = std::time::Instant::now();
-            let label = case.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join(" ");
+            let label = case
+                .iter()
+                .map(|(k, v)| format!("{k}={v}"))
+                .collect::<Vec<_>>()
+                .join(" ");
             let stepper = CycleStepper::new(params)?;
-            let mut r = super::run::solve_verbose(stepper, true).map_err(|e| anyhow::anyhow!("case {label}: {e}"))?;
+            let mut r = super::run::solve_verbose(stepper, true)
+                .map_err(|e| anyhow::anyhow!("case {label}: {e}"))?;
             r.summary.wall_time_s = t0.elapsed().as_secs_f64();
             Ok(r.summary)
         })
@@ -110,7 +119,11 @@ pub fn sweep(a: &SweepArgs) -> anyhow::Result<()> {
         csv.push_str(&vals.join(","));
         for (_, v) in summary_columns(s) {
             csv.push(',');
-            csv.push_str(&if v.is_finite() { format!("{v:.6e}") } else { "nan".into() });
+            csv.push_str(&if v.is_finite() {
+                format!("{v:.6e}")
+            } else {
+                "nan".into()
+            });
         }
         csv.push('\n');
         let mut row = vals.clone();
@@ -130,7 +143,17 @@ pub fn sweep(a: &SweepArgs) -> anyhow::Result<()> {
     });
     write_outputs(&dir, &[("sweep.csv", csv)])?;
     let mut header = keys.clone();
-    header.extend(["P_fric_W", "boundary_%", "min_h_um", "|f|_-45_45_N", "cycles"].iter().map(|s| s.to_string()));
+    header.extend(
+        [
+            "P_fric_W",
+            "boundary_%",
+            "min_h_um",
+            "|f|_-45_45_N",
+            "cycles",
+        ]
+        .iter()
+        .map(|s| s.to_string()),
+    );
     print!("{}", format_table(&header, &rows));
     println!("wrote {}", dir.join("sweep.csv").display());
     Ok(())

@@ -22,9 +22,16 @@ pub enum RootFailure {
     /// The residual evaluation failed.
     Evaluation(String),
     /// No sign change was found between the bounds.
-    NoBracket { h_lo: f64, h_hi: f64, r_lo: f64, r_hi: f64 },
+    NoBracket {
+        h_lo: f64,
+        h_hi: f64,
+        r_lo: f64,
+        r_hi: f64,
+    },
     /// The iteration limit was reached.
     NotConverged { h: f64, residual: f64 },
+    /// The bracket shrank to round-off around a jump of the residual.
+    Collapsed { h: f64, residual: f64 },
 }
 
 /// Smallest and largest clearances searched (m).
@@ -45,7 +52,9 @@ where
         let h_eval = h;
         let (r, dr) = eval(h).map_err(RootFailure::Evaluation)?;
         if !r.is_finite() {
-            return Err(RootFailure::Evaluation(format!("non-finite residual at h = {h:e} m")));
+            return Err(RootFailure::Evaluation(format!(
+                "non-finite residual at h = {h:e} m"
+            )));
         }
         if r.abs() <= tol {
             return Ok(Root { h, iterations: it });
@@ -76,13 +85,15 @@ where
         };
         if let (Some((l, _)), Some((u, _))) = (lo, hi) {
             // The bracket has shrunk to round-off around a point where the
-            // residual jumps (an active-set switch): accept the last
-            // evaluated point, whose loads the caller holds.
+            // residual jumps: report it with the last evaluated point.
             if (u - l) <= 1e-14 * u {
-                return Ok(Root { h: h_eval, iterations: it });
+                return Err(RootFailure::Collapsed {
+                    h: h_eval,
+                    residual: r,
+                });
             }
         }
-        if h > H_MAX_M || h < H_MIN_M {
+        if !(H_MIN_M..=H_MAX_M).contains(&h) {
             return Err(RootFailure::NoBracket {
                 h_lo: lo.map_or(H_MIN_M, |v| v.0),
                 h_hi: hi.map_or(H_MAX_M, |v| v.0),
@@ -91,5 +102,8 @@ where
             });
         }
     }
-    Err(RootFailure::NotConverged { h, residual: f64::NAN })
+    Err(RootFailure::NotConverged {
+        h,
+        residual: f64::NAN,
+    })
 }

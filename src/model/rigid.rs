@@ -91,7 +91,12 @@ impl RigidRing {
     }
 
     /// Advances one step; returns the frame's ring values.
-    pub fn step(&mut self, ctx: &StepContext, bc: &Boundary, frame: &mut Frame) -> Result<StationLoads, SolveError> {
+    pub fn step(
+        &mut self,
+        ctx: &StepContext,
+        bc: &Boundary,
+        frame: &mut Frame,
+    ) -> Result<StationLoads, SolveError> {
         // Before any history the film is started from a guessed clearance at
         // rest, so that the squeeze term exists (the cycle starts at a TDC,
         // where U = 0 and a steady film carries no load).
@@ -105,40 +110,62 @@ impl RigidRing {
         let mut last_err: Option<crate::physics::reynolds::FilmError> = None;
         let conj = &mut self.conj;
         let (m, piezo, p_cav, tol) = (self.m_per_len, self.piezo, self.p_cav, self.tol);
-        let root = solve_monotone(h0, 0.0, |h| {
-            let st = StationState {
-                clearance_m: h,
-                squeeze_m_s: rates.velocity(h),
-                dsqueeze_dclearance_1_s: rates.a,
-                sliding_m_s: ctx.sliding_m_s,
-                p_top_pa: bc.p_top_pa,
-                p_bot_pa: bc.p_bot_pa,
-                p_cav_pa: p_cav,
-                rheology: ctx.rheology,
-                piezo,
-                rheology_iterations: 1,
+        let mut used = 0;
+        // First with the lagged rheology (fast); should the bracket collapse
+        // (the lag makes the residual depend on the iteration history), again
+        // with the rheology converged at every evaluation, where the residual
+        // is a continuous function of h.
+        let mut outcome = Err(RootFailure::Evaluation(String::new()));
+        for (pass, rheology_iterations) in [1usize, 0].into_iter().enumerate() {
+            let start = if pass == 0 {
+                h0
+            } else {
+                last.as_ref().map_or(h0, |(_, s)| s.clearance_m)
             };
-            match conj.loads(&st) {
-                Ok(l) => {
-                    let r = applied - l.w_hydro - l.w_asperity + m * rates.acceleration(h);
-                    let dr = -l.dw_hydro - l.dw_asperity + m * rates.c;
-                    let scale = applied.abs().max(l.w_hydro.abs() + l.w_asperity.abs());
-                    last = Some((l, st));
-                    // Converged when the balance holds and the lagged
-                    // rheology has settled; reported as exactly zero.
-                    if r.abs() <= tol * scale && l.film.rheology_change < RHEOLOGY_SETTLED {
-                        Ok((0.0, dr))
-                    } else {
-                        Ok((r, dr))
+            outcome = solve_monotone(start, 0.0, |h| {
+                let st = StationState {
+                    clearance_m: h,
+                    squeeze_m_s: rates.velocity(h),
+                    dsqueeze_dclearance_1_s: rates.a,
+                    sliding_m_s: ctx.sliding_m_s,
+                    p_top_pa: bc.p_top_pa,
+                    p_bot_pa: bc.p_bot_pa,
+                    p_cav_pa: p_cav,
+                    rheology: ctx.rheology,
+                    piezo,
+                    rheology_iterations,
+                };
+                match conj.loads(&st) {
+                    Ok(l) => {
+                        let r = applied - l.w_hydro - l.w_asperity + m * rates.acceleration(h);
+                        let dr = -l.dw_hydro - l.dw_asperity + m * rates.c;
+                        let scale = applied.abs().max(l.w_hydro.abs() + l.w_asperity.abs());
+                        let settled =
+                            rheology_iterations == 0 || l.film.rheology_change < RHEOLOGY_SETTLED;
+                        last = Some((l, st));
+                        // Converged when the balance holds and the rheology
+                        // has settled; reported as exactly zero.
+                        if r.abs() <= tol * scale && settled {
+                            Ok((0.0, dr))
+                        } else {
+                            Ok((r, dr))
+                        }
+                    }
+                    Err(e) => {
+                        last_err = Some(e.clone());
+                        Err(e.to_string())
                     }
                 }
-                Err(e) => {
-                    last_err = Some(e.clone());
-                    Err(e.to_string())
-                }
+            });
+            used += match &outcome {
+                Ok(r) => r.iterations,
+                Err(_) => 0,
+            };
+            if !matches!(outcome, Err(RootFailure::Collapsed { .. })) {
+                break;
             }
-        })
-        .map_err(|f| match (f, last_err.take()) {
+        }
+        let root = outcome.map_err(|f| match (f, last_err.take()) {
             (RootFailure::Evaluation(_), Some(source)) => SolveError::Film {
                 crank_deg: ctx.crank_deg,
                 source,
@@ -148,6 +175,10 @@ impl RigidRing {
                 reason: describe(&f),
             },
         })?;
+        let root = super::balance::Root {
+            h: root.h,
+            iterations: root.iterations.max(used),
+        };
         let (mut loads, st) = last.ok_or(SolveError::Balance {
             crank_deg: ctx.crank_deg,
             reason: "no evaluation".into(),
@@ -179,5 +210,8 @@ fn describe(f: &RootFailure) -> String {
         RootFailure::NotConverged { h, residual } => {
             format!("iteration limit reached at h = {h:.3e} m (residual {residual:.3e} N/m)")
         }
+        RootFailure::Collapsed { h, residual } => format!(
+            "the residual jumps at h = {h:.3e} m (residual {residual:.3e} N/m remains): no clearance balances the load"
+        ),
     }
 }

@@ -168,7 +168,11 @@ impl CycleStepper {
             steps_per_cycle: self.steps_per_cycle,
             max_cycles,
             last_residual: self.last_residual,
-            fraction: if self.is_finished() { 1.0 } else { (done / expected).min(0.99) },
+            fraction: if self.is_finished() {
+                1.0
+            } else {
+                (done / expected).min(0.99)
+            },
         }
     }
 
@@ -286,7 +290,10 @@ impl CycleStepper {
             };
             let summary = summarize(&frames, &ctx);
             let (nodes_x_m, stations) = match &self.ring {
-                RingState::Rigid(r) => (r.conjunction().film().nodes_m().to_vec(), vec![std::f64::consts::PI]),
+                RingState::Rigid(r) => (
+                    r.conjunction().film().nodes_m().to_vec(),
+                    vec![std::f64::consts::PI],
+                ),
             };
             self.result = Some(CycleResult {
                 frames,

@@ -116,11 +116,19 @@ pub fn summarize(frames: &[Frame], ctx: &SummaryContext<'_>) -> Summary {
     let p_v = mean(frames, |f| f.power_viscous_w);
     let p_b = mean(frames, |f| f.power_boundary_w);
     let e_f = p_f * ctx.cycle_time_s;
-    let (min_h, min_h_deg) = frames
+    let (min_h, min_h_deg) = frames.iter().fold((f64::INFINITY, f64::NAN), |acc, f| {
+        if f.h_min_m < acc.0 {
+            (f.h_min_m, f.crank_deg)
+        } else {
+            acc
+        }
+    });
+    let min_lambda = frames
         .iter()
-        .fold((f64::INFINITY, f64::NAN), |acc, f| if f.h_min_m < acc.0 { (f.h_min_m, f.crank_deg) } else { acc });
-    let min_lambda = frames.iter().map(|f| f.lambda_min).fold(f64::INFINITY, f64::min);
-    let mixed = frames.iter().filter(|f| f.lambda_min < 3.0).count() as f64 / frames.len().max(1) as f64;
+        .map(|f| f.lambda_min)
+        .fold(f64::INFINITY, f64::min);
+    let mixed =
+        frames.iter().filter(|f| f.lambda_min < 3.0).count() as f64 / frames.len().max(1) as f64;
     let n = frames.len().max(1) as f64;
     Summary {
         model: ctx.model.to_string(),
@@ -128,7 +136,11 @@ pub fn summarize(frames: &[Frame], ctx: &SummaryContext<'_>) -> Summary {
         mean_power_friction_W: p_f,
         mean_power_viscous_W: p_v,
         mean_power_boundary_W: p_b,
-        boundary_share: if p_v + p_b > 0.0 { p_b / (p_v + p_b) } else { 0.0 },
+        boundary_share: if p_v + p_b > 0.0 {
+            p_b / (p_v + p_b)
+        } else {
+            0.0
+        },
         energy_friction_J: e_f,
         fmep_friction_kPa: e_f / ctx.displaced_volume_m3 / 1e3,
         min_h_um: min_h * 1e6,
@@ -138,18 +150,33 @@ pub fn summarize(frames: &[Frame], ctx: &SummaryContext<'_>) -> Summary {
         mean_abs_friction_m45_45_N: mean_over(frames, -45.0, 45.0, |f| f.friction_total_n.abs()),
         mean_abs_friction_m45_0_N: mean_over(frames, -45.0, 0.0, |f| f.friction_total_n.abs()),
         mean_abs_friction_0_45_N: mean_over(frames, 0.0, 45.0, |f| f.friction_total_n.abs()),
-        max_abs_friction_N: frames.iter().map(|f| f.friction_total_n.abs()).fold(0.0, f64::max),
+        max_abs_friction_N: frames
+            .iter()
+            .map(|f| f.friction_total_n.abs())
+            .fold(0.0, f64::max),
         max_film_pressure_MPa: frames.iter().map(|f| f.p_max_film_pa).fold(0.0, f64::max) / 1e6,
         cycles: ctx.cycles,
         periodicity_residual: ctx.periodicity_residual,
         periodic: ctx.periodic,
         steps_per_cycle: frames.len(),
         steps: ctx.steps,
-        mean_balance_iterations: frames.iter().map(|f| f.balance_iterations as f64).sum::<f64>() / n,
-        max_balance_iterations: frames.iter().map(|f| f.balance_iterations).max().unwrap_or(0),
+        mean_balance_iterations: frames
+            .iter()
+            .map(|f| f.balance_iterations as f64)
+            .sum::<f64>()
+            / n,
+        max_balance_iterations: frames
+            .iter()
+            .map(|f| f.balance_iterations)
+            .max()
+            .unwrap_or(0),
         mean_strain_energy_J: mean(frames, |f| f.ring_strain_energy_j),
         mean_coupling_iterations: mean(frames, |f| f.coupling_iterations as f64),
-        max_coupling_iterations: frames.iter().map(|f| f.coupling_iterations).max().unwrap_or(0),
+        max_coupling_iterations: frames
+            .iter()
+            .map(|f| f.coupling_iterations)
+            .max()
+            .unwrap_or(0),
         wall_time_s: f64::NAN,
     }
 }

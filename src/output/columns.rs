@@ -31,9 +31,13 @@ macro_rules! col {
 pub const COLUMNS: &[Column] = &[
     col!("crank_deg", true, false, |f| f.crank_deg),
     col!("time_s", true, false, |f| f.time_s),
-    col!("piston_displacement_mm", true, false, |f| f.piston_displacement_m * 1e3),
-    col!("piston_velocity_m_s", true, false, |f| f.piston_velocity_m_s),
-    col!("sliding_velocity_m_s", true, false, |f| f.sliding_velocity_m_s),
+    col!("piston_displacement_mm", true, false, |f| f
+        .piston_displacement_m
+        * 1e3),
+    col!("piston_velocity_m_s", true, false, |f| f
+        .piston_velocity_m_s),
+    col!("sliding_velocity_m_s", true, false, |f| f
+        .sliding_velocity_m_s),
     col!("p_chamber_bar", true, false, |f| f.p_chamber_pa / 1e5),
     col!("p_face_top_bar", true, false, |f| f.p_top_pa / 1e5),
     col!("p_face_bottom_bar", true, false, |f| f.p_bottom_pa / 1e5),
@@ -46,17 +50,28 @@ pub const COLUMNS: &[Column] = &[
     col!("w_asperity_N", true, false, |f| f.w_asperity_n),
     col!("load_applied_N", true, false, |f| f.load_applied_n),
     col!("friction_viscous_N", true, false, |f| f.friction_viscous_n),
-    col!("friction_boundary_N", true, false, |f| f.friction_boundary_n),
+    col!("friction_boundary_N", true, false, |f| f
+        .friction_boundary_n),
     col!("friction_total_N", true, false, |f| f.friction_total_n),
     col!("power_friction_W", true, false, |f| f.power_friction_w),
     col!("power_viscous_W", true, false, |f| f.power_viscous_w),
     col!("power_boundary_W", true, false, |f| f.power_boundary_w),
     col!("p_max_film_MPa", true, false, |f| f.p_max_film_pa / 1e6),
-    col!("balance_iterations", true, false, |f| f.balance_iterations as f64),
-    col!("ring_strain_energy_J", false, false, |f| f.ring_strain_energy_j),
-    col!("deflection_at_hmin_um", false, false, |f| f.deflection_at_hmin_m * 1e6),
-    col!("deflection_max_um", false, false, |f| f.deflection_max_m * 1e6),
-    col!("coupling_iterations", false, false, |f| f.coupling_iterations as f64),
+    col!("balance_iterations", true, false, |f| f.balance_iterations
+        as f64),
+    col!("ring_strain_energy_J", false, false, |f| f
+        .ring_strain_energy_j),
+    col!("deflection_at_hmin_um", false, false, |f| f
+        .deflection_at_hmin_m
+        * 1e6),
+    col!("deflection_max_um", false, false, |f| f.deflection_max_m
+        * 1e6),
+    col!(
+        "coupling_iterations",
+        false,
+        false,
+        |f| f.coupling_iterations as f64
+    ),
 ];
 
 /// The columns a model writes.

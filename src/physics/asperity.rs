@@ -93,7 +93,7 @@ pub fn f_exact_quadrature(n: f64, lambda: f64) -> f64 {
     const W: [f64; 5] = [
         0.295_524_224_714_752_9,
         0.269_266_719_309_996_3,
-        0.219_086_362_515_982_0,
+        0.219_086_362_515_982,
         0.149_451_349_150_580_6,
         0.066_671_344_308_688_1,
     ];
@@ -108,7 +108,8 @@ pub fn f_exact_quadrature(n: f64, lambda: f64) -> f64 {
         for i in 0..5 {
             for sgn in [-1.0, 1.0] {
                 let u = mid + sgn * 0.5 * width * X[i];
-                sum += W[i] * 0.5 * width * 2.0 * u.powf(p) * (-0.5 * (u * u + lambda).powi(2)).exp();
+                sum +=
+                    W[i] * 0.5 * width * 2.0 * u.powf(p) * (-0.5 * (u * u + lambda).powi(2)).exp();
             }
         }
     }

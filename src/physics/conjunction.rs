@@ -202,7 +202,9 @@ impl Conjunction {
         };
         loads.contact_length_m = ae;
         loads.friction_viscous = fv;
-        loads.friction_boundary = sign_u * (self.boundary.eyring_stress_pa * ae + self.boundary.asperity_shear * loads.w_asperity);
+        loads.friction_boundary = sign_u
+            * (self.boundary.eyring_stress_pa * ae
+                + self.boundary.asperity_shear * loads.w_asperity);
     }
 
     /// Loads and friction at the given state.

@@ -47,7 +47,10 @@ impl Cylinder {
     /// Cylinder volume V(φ) (m³).
     pub fn volume_m3(&self, phi_rad: f64) -> f64 {
         self.clearance_volume_m3()
-            + 0.25 * std::f64::consts::PI * self.bore_m.powi(2) * self.kinematics.displacement_m(phi_rad)
+            + 0.25
+                * std::f64::consts::PI
+                * self.bore_m.powi(2)
+                * self.kinematics.displacement_m(phi_rad)
     }
 }
 
@@ -88,7 +91,10 @@ pub enum CylinderPressure {
         exponent: f64,
     },
     /// Tabulated trace over the 720° cycle (crank angle in degrees, Pa).
-    Table { crank_deg: Vec<f64>, pressure_pa: Vec<f64> },
+    Table {
+        crank_deg: Vec<f64>,
+        pressure_pa: Vec<f64>,
+    },
 }
 
 impl CylinderPressure {
@@ -166,18 +172,27 @@ fn wiebe_rate(cyl: &Cylinder, w: &Wiebe, q_in: f64, phi_deg: f64, p: f64) -> f64
     // dP/dφ per degree.
     let v = cyl.volume_m3(phi_deg.to_radians());
     let h = 1e-4;
-    let dv = (cyl.volume_m3((phi_deg + h).to_radians()) - cyl.volume_m3((phi_deg - h).to_radians())) / (2.0 * h);
+    let dv = (cyl.volume_m3((phi_deg + h).to_radians())
+        - cyl.volume_m3((phi_deg - h).to_radians()))
+        / (2.0 * h);
     let dq = if phi_deg > w.start_deg && phi_deg < w.start_deg + w.duration_deg {
         let y = (phi_deg - w.start_deg) / w.duration_deg;
         let m1 = w.shape + 1.0;
-        q_in * w.efficiency * m1 / w.duration_deg * y.powf(w.shape) * (-w.efficiency * y.powf(m1)).exp()
+        q_in * w.efficiency * m1 / w.duration_deg
+            * y.powf(w.shape)
+            * (-w.efficiency * y.powf(m1)).exp()
     } else {
         0.0
     };
     (w.gamma - 1.0) / v * dq - w.gamma * p / v * dv
 }
 
-fn wiebe_closed_cycle(cyl: &Cylinder, intake_pa: f64, w: &Wiebe, q_in: f64) -> (Vec<f64>, Vec<f64>) {
+fn wiebe_closed_cycle(
+    cyl: &Cylinder,
+    intake_pa: f64,
+    w: &Wiebe,
+    q_in: f64,
+) -> (Vec<f64>, Vec<f64>) {
     let n = (360.0 / WIEBE_STEP_DEG).round() as usize;
     let mut deg = Vec::with_capacity(n + 1);
     let mut pr = Vec::with_capacity(n + 1);

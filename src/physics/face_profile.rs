@@ -54,7 +54,10 @@ impl FaceProfile {
             Self::Points { x_m, h_m } => x_m
                 .iter()
                 .zip(h_m)
-                .fold((0.0, f64::INFINITY), |acc, (&x, &h)| if h < acc.1 { (x, h) } else { acc })
+                .fold(
+                    (0.0, f64::INFINITY),
+                    |acc, (&x, &h)| if h < acc.1 { (x, h) } else { acc },
+                )
                 .0
                 .clamp(-half, half),
         }

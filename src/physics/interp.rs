@@ -35,7 +35,11 @@ pub fn linear_periodic(xs: &[f64], ys: &[f64], period: f64, x: f64) -> f64 {
     if xr >= xs[n - 1] {
         // wrap segment from the last point to the first point + period
         let span = xs[0] + period - xs[n - 1];
-        let t = if span > 0.0 { (xr - xs[n - 1]) / span } else { 0.0 };
+        let t = if span > 0.0 {
+            (xr - xs[n - 1]) / span
+        } else {
+            0.0
+        };
         return ys[n - 1] + t * (ys[0] - ys[n - 1]);
     }
     linear_clamped(&xs[..n], &ys[..n], xr)

@@ -8,7 +8,11 @@
 #[derive(Debug, Clone, PartialEq)]
 pub enum LinerTemperature {
     /// Linear between `tdc_k` at s = 0 and `bdc_k` at s = `stroke_m`.
-    Linear { tdc_k: f64, bdc_k: f64, stroke_m: f64 },
+    Linear {
+        tdc_k: f64,
+        bdc_k: f64,
+        stroke_m: f64,
+    },
     /// Points (s in m, T in K), s strictly increasing.
     Table { s_m: Vec<f64>, temp_k: Vec<f64> },
 }
@@ -25,7 +29,10 @@ impl LinerTemperature {
                 let f = (s_m / stroke_m).clamp(0.0, 1.0);
                 tdc_k + (bdc_k - tdc_k) * f
             }
-            Self::Table { s_m: xs, temp_k: ys } => super::interp::linear_clamped(xs, ys, s_m),
+            Self::Table {
+                s_m: xs,
+                temp_k: ys,
+            } => super::interp::linear_clamped(xs, ys, s_m),
         }
     }
 }

@@ -183,7 +183,9 @@ impl ReynoldsSolver {
         let m = 4000;
         let a = 3.0;
         let l = b_m / 6.0;
-        let xs: Vec<f64> = (0..=m).map(|k| -0.5 * b_m + b_m * k as f64 / m as f64).collect();
+        let xs: Vec<f64> = (0..=m)
+            .map(|k| -0.5 * b_m + b_m * k as f64 / m as f64)
+            .collect();
         let dens = |x: f64| 1.0 + a * (-((x - centre_m) / l).powi(2)).exp();
         let mut cum = vec![0.0; m + 1];
         for k in 1..=m {
@@ -429,16 +431,22 @@ impl ReynoldsSolver {
             let km = self.k_half[i - 1];
             let kp = self.k_half[i];
             let vol = self.wgt[i];
-            let rhs = -u2 * (self.rhoh_half[i] - self.rhoh_half[i - 1]) - vol * self.rho[i] * prob.squeeze_m_s;
+            let rhs = -u2 * (self.rhoh_half[i] - self.rhoh_half[i - 1])
+                - vol * self.rho[i] * prob.squeeze_m_s;
             if newton {
                 let p = &self.p;
                 let h_m = 0.5 * (h[i - 1] + h[i]);
                 let h_p = 0.5 * (h[i] + h[i + 1]);
                 let drhs_l = u2 * h_m * 0.5 * self.drho[i - 1];
-                let drhs_c = -u2 * (h_p - h_m) * 0.5 * self.drho[i] - vol * self.drho[i] * prob.squeeze_m_s;
+                let drhs_c =
+                    -u2 * (h_p - h_m) * 0.5 * self.drho[i] - vol * self.drho[i] * prob.squeeze_m_s;
                 let drhs_r = -u2 * h_p * 0.5 * self.drho[i + 1];
                 let a = self.k_left[i - 1] * (p[i] - p[i - 1]) - km - drhs_l;
-                let b = self.k_right[i - 1] * (p[i] - p[i - 1]) + km + self.k_left[i] * (p[i] - p[i + 1]) + kp - drhs_c;
+                let b = self.k_right[i - 1] * (p[i] - p[i - 1])
+                    + km
+                    + self.k_left[i] * (p[i] - p[i + 1])
+                    + kp
+                    - drhs_c;
                 let c = self.k_right[i] * (p[i] - p[i + 1]) - kp - drhs_r;
                 let fi = km * (p[i] - p[i - 1]) + kp * (p[i] - p[i + 1]) - rhs;
                 self.lower[i] = a;
@@ -585,7 +593,11 @@ impl ReynoldsSolver {
         if u != 0.0 {
             // Flow runs towards +x for U > 0: each cavitated zone ruptures at
             // its upstream end.
-            let order: Vec<usize> = if u > 0.0 { (0..n).collect() } else { (0..n).rev().collect() };
+            let order: Vec<usize> = if u > 0.0 {
+                (0..n).collect()
+            } else {
+                (0..n).rev().collect()
+            };
             let mut h_rup: Option<f64> = None;
             for (k, &i) in order.iter().enumerate() {
                 if self.active[i] {

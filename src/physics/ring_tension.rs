@@ -26,6 +26,10 @@ pub fn elastic_pressure_pa(
 
 /// Tangential (diametral-closing) force F_t = p_e b R2 (N) that a band round
 /// the ring would need to close it: the common catalogue value of ring tension.
-pub fn tangential_tension_n(elastic_pressure_pa: f64, face_width_m: f64, centroid_radius_m: f64) -> f64 {
+pub fn tangential_tension_n(
+    elastic_pressure_pa: f64,
+    face_width_m: f64,
+    centroid_radius_m: f64,
+) -> f64 {
     elastic_pressure_pa * face_width_m * centroid_radius_m
 }

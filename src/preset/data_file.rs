@@ -41,7 +41,10 @@ pub fn parse_table2(path: &str, text: &str) -> Result<Table2, PresetError> {
         }
         let cells: Vec<&str> = line.split([',', ';', '\t']).map(str::trim).collect();
         if cells.len() != 2 {
-            return Err(err(line_no, format!("expected 2 columns, found {}", cells.len())));
+            return Err(err(
+                line_no,
+                format!("expected 2 columns, found {}", cells.len()),
+            ));
         }
         if headers.is_none() {
             headers = Some([cells[0].to_string(), cells[1].to_string()]);
@@ -50,15 +53,22 @@ pub fn parse_table2(path: &str, text: &str) -> Result<Table2, PresetError> {
         let parse = |s: &str, col: usize| -> Result<f64, PresetError> {
             match s.parse::<f64>() {
                 Ok(v) if v.is_finite() => Ok(v),
-                _ => Err(err(line_no, format!("column {col}: '{s}' is not a finite number"))),
+                _ => Err(err(
+                    line_no,
+                    format!("column {col}: '{s}' is not a finite number"),
+                )),
             }
         };
         a.push(parse(cells[0], 1)?);
         b.push(parse(cells[1], 2)?);
     }
-    let headers = headers.ok_or_else(|| err(1, "empty file: expected a header line and data".into()))?;
+    let headers =
+        headers.ok_or_else(|| err(1, "empty file: expected a header line and data".into()))?;
     if a.len() < 2 {
-        return Err(err(text.lines().count().max(1), "need at least 2 data rows".into()));
+        return Err(err(
+            text.lines().count().max(1),
+            "need at least 2 data rows".into(),
+        ));
     }
     Ok(Table2 { headers, a, b })
 }

@@ -30,5 +30,9 @@ pub enum PresetError {
     Override { arg: String, message: String },
     /// A data file (pressure trace, profile) with a bad line.
     #[error("{path}:{line}: {message}")]
-    DataFile { path: String, line: usize, message: String },
+    DataFile {
+        path: String,
+        line: usize,
+        message: String,
+    },
 }

@@ -96,7 +96,9 @@ pub fn apply_override(file: &PresetFile, arg: &str) -> Result<PresetFile, Preset
         arg: arg.to_string(),
         message: m,
     };
-    let (section, field) = key.split_once('.').ok_or_else(|| bad("missing section".into()))?;
+    let (section, field) = key
+        .split_once('.')
+        .ok_or_else(|| bad("missing section".into()))?;
     let mut table = toml::Table::try_from(file).map_err(|e| bad(e.to_string()))?;
     let sections: Vec<String> = table
         .iter()
@@ -106,7 +108,12 @@ pub fn apply_override(file: &PresetFile, arg: &str) -> Result<PresetFile, Preset
     let sect = table
         .get_mut(section)
         .and_then(|v| v.as_table_mut())
-        .ok_or_else(|| bad(format!("unknown section '{section}' (sections: {})", sections.join(", "))))?;
+        .ok_or_else(|| {
+            bad(format!(
+                "unknown section '{section}' (sections: {})",
+                sections.join(", ")
+            ))
+        })?;
     sect.insert(field.to_string(), parse_value(value));
     PresetFile::deserialize(table).map_err(|e| bad(e.message().trim().to_string()))
 }

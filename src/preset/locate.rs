@@ -8,7 +8,10 @@ pub fn line_of(src: &str, section: &str, key: &str) -> Option<usize> {
     for (i, raw) in src.lines().enumerate() {
         let line = raw.split('#').next().unwrap_or("").trim();
         if line.starts_with('[') {
-            current = line.trim_matches(|c| c == '[' || c == ']').trim().to_string();
+            current = line
+                .trim_matches(|c| c == '[' || c == ']')
+                .trim()
+                .to_string();
             continue;
         }
         if let Some((k, _)) = line.split_once('=') {

@@ -268,6 +268,8 @@ pub struct ModelSection {
 
 impl Default for ModelSection {
     fn default() -> Self {
-        Self { kind: "rigid".into() }
+        Self {
+            kind: "rigid".into(),
+        }
     }
 }

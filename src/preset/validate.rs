@@ -29,6 +29,20 @@ pub fn read_fs(path: &std::path::Path) -> Result<String, String> {
     std::fs::read_to_string(path).map_err(|e| e.to_string())
 }
 
+/// A bound for a message: 10 significant figures, trailing zeros dropped.
+fn num(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    let digits = (9 - v.abs().log10().floor() as i32).max(0) as usize;
+    let s = format!("{v:.digits$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
 struct Checker<'a> {
     lp: &'a LoadedPreset,
 }
@@ -45,7 +59,12 @@ impl Checker<'_> {
         }
     }
 
-    fn fail(&self, key: &str, value: impl std::fmt::Display, allowed: impl Into<String>) -> PresetError {
+    fn fail(
+        &self,
+        key: &str,
+        value: impl std::fmt::Display,
+        allowed: impl Into<String>,
+    ) -> PresetError {
         PresetError::OutOfRange {
             location: self.location(key),
             key: key.to_string(),
@@ -54,14 +73,29 @@ impl Checker<'_> {
         }
     }
 
-    /// lo < v ≤ hi (open below) or lo ≤ v ≤ hi (closed), finite.
-    fn range(&self, key: &str, v: f64, lo: f64, hi: f64, open_lo: bool, unit: &str) -> Result<f64, PresetError> {
+    /// lo < v ≤ hi (open below) or lo ≤ v ≤ hi (closed), finite. Bounds are
+    /// printed to 10 significant figures (no binary round-off noise).
+    fn range(
+        &self,
+        key: &str,
+        v: f64,
+        lo: f64,
+        hi: f64,
+        open_lo: bool,
+        unit: &str,
+    ) -> Result<f64, PresetError> {
         let ok_lo = if open_lo { v > lo } else { v >= lo };
         if v.is_finite() && ok_lo && v <= hi {
             Ok(v)
         } else {
             let b = if open_lo { "(" } else { "[" };
-            Err(self.fail(key, v, format!("{b}{lo}, {hi}] {unit}").trim_end().to_string()))
+            Err(self.fail(
+                key,
+                v,
+                format!("{b}{}, {}] {unit}", num(lo), num(hi))
+                    .trim_end()
+                    .to_string(),
+            ))
         }
     }
 
@@ -74,15 +108,22 @@ impl Checker<'_> {
     }
 
     fn choice<'s>(&self, key: &str, v: &str, allowed: &[&'s str]) -> Result<&'s str, PresetError> {
-        allowed
-            .iter()
-            .find(|a| **a == v)
-            .copied()
-            .ok_or_else(|| self.fail(key, format!("\"{v}\""), format!("one of {}", allowed.join(", "))))
+        allowed.iter().find(|a| **a == v).copied().ok_or_else(|| {
+            self.fail(
+                key,
+                format!("\"{v}\""),
+                format!("one of {}", allowed.join(", ")),
+            )
+        })
     }
 }
 
-fn read_data(lp: &LoadedPreset, reader: FileReader<'_>, key: &str, rel: &str) -> Result<(String, Table2), PresetError> {
+fn read_data(
+    lp: &LoadedPreset,
+    reader: FileReader<'_>,
+    key: &str,
+    rel: &str,
+) -> Result<(String, Table2), PresetError> {
     let path = lp.base_dir.join(rel);
     let shown = path.display().to_string();
     let text = reader(&path).map_err(|reason| PresetError::Io {
@@ -119,7 +160,10 @@ fn pressure_trace_csv(shown: &str, t: &Table2) -> Result<CylinderPressure, Prese
         message,
     };
     if t.headers[0] != "crank_deg" {
-        return Err(at(1, format!("first column '{}' must be crank_deg", t.headers[0])));
+        return Err(at(
+            1,
+            format!("first column '{}' must be crank_deg", t.headers[0]),
+        ));
     }
     let scale = pressure_scale(shown, &t.headers[1])?;
     // Data rows start after the header; find their line numbers by order.
@@ -127,13 +171,20 @@ fn pressure_trace_csv(shown: &str, t: &Table2) -> Result<CylinderPressure, Prese
         if t.a[i] <= t.a[i - 1] {
             return Err(at(
                 i + 2,
-                format!("crank_deg must increase strictly ({} after {})", t.a[i], t.a[i - 1]),
+                format!(
+                    "crank_deg must increase strictly ({} after {})",
+                    t.a[i],
+                    t.a[i - 1]
+                ),
             ));
         }
     }
     let span = t.a[t.a.len() - 1] - t.a[0];
     if span >= 720.0 {
-        return Err(at(t.a.len() + 1, format!("the trace spans {span}°: it must cover less than one 720° cycle")));
+        return Err(at(
+            t.a.len() + 1,
+            format!("the trace spans {span}°: it must cover less than one 720° cycle"),
+        ));
     }
     if span < 360.0 {
         return Err(at(
@@ -142,8 +193,11 @@ fn pressure_trace_csv(shown: &str, t: &Table2) -> Result<CylinderPressure, Prese
         ));
     }
     for (i, &p) in t.b.iter().enumerate() {
-        if !(p > 0.0) {
-            return Err(at(i + 2, format!("pressure {p} must be positive (absolute)")));
+        if p.is_nan() || p <= 0.0 {
+            return Err(at(
+                i + 2,
+                format!("pressure {p} must be positive (absolute)"),
+            ));
         }
     }
     Ok(CylinderPressure::Table {
@@ -160,9 +214,30 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
     let e = &f.engine;
     let bore_mm = c.range("engine.bore_mm", e.bore_mm, 20.0, 500.0, true, "mm")?;
     let stroke_mm = c.range("engine.stroke_mm", e.stroke_mm, 10.0, 600.0, true, "mm")?;
-    let conrod_mm = c.range("engine.conrod_mm", e.conrod_mm, 0.75 * stroke_mm, 3000.0, true, "mm (more than 1.5 × the crank radius)")?;
-    let speed_rpm = c.range("engine.speed_rpm", e.speed_rpm, 100.0, 20000.0, false, "rpm")?;
-    let cr = c.range("engine.compression_ratio", e.compression_ratio, 1.5, 30.0, true, "")?;
+    let conrod_mm = c.range(
+        "engine.conrod_mm",
+        e.conrod_mm,
+        0.75 * stroke_mm,
+        3000.0,
+        true,
+        "mm (more than 1.5 × the crank radius)",
+    )?;
+    let speed_rpm = c.range(
+        "engine.speed_rpm",
+        e.speed_rpm,
+        100.0,
+        20000.0,
+        false,
+        "rpm",
+    )?;
+    let cr = c.range(
+        "engine.compression_ratio",
+        e.compression_ratio,
+        1.5,
+        30.0,
+        true,
+        "",
+    )?;
     let engine = EngineParams {
         bore_m: bore_mm * 1e-3,
         stroke_m: stroke_mm * 1e-3,
@@ -173,15 +248,64 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
 
     let r = &f.ring;
     let b_mm = c.range("ring.face_width_mm", r.face_width_mm, 0.2, 10.0, true, "mm")?;
-    let d_mm = c.range("ring.radial_thickness_mm", r.radial_thickness_mm, 0.3, 0.25 * bore_mm, true, "mm (up to a quarter of the bore)")?;
-    let closed_mm = c.range("ring.closed_gap_mm", r.closed_gap_mm, 0.0, 0.1 * bore_mm, false, "mm")?;
-    let free_mm = c.range("ring.free_gap_mm", r.free_gap_mm, closed_mm, bore_mm, true, "mm (more than ring.closed_gap_mm)")?;
-    let crown_um = c.range("ring.crown_height_um", r.crown_height_um, 0.0, 200.0, false, "µm")?;
+    let d_mm = c.range(
+        "ring.radial_thickness_mm",
+        r.radial_thickness_mm,
+        0.3,
+        0.25 * bore_mm,
+        true,
+        "mm (up to a quarter of the bore)",
+    )?;
+    let closed_mm = c.range(
+        "ring.closed_gap_mm",
+        r.closed_gap_mm,
+        0.0,
+        0.1 * bore_mm,
+        false,
+        "mm",
+    )?;
+    let free_mm = c.range(
+        "ring.free_gap_mm",
+        r.free_gap_mm,
+        closed_mm,
+        bore_mm,
+        true,
+        "mm (more than ring.closed_gap_mm)",
+    )?;
+    let crown_um = c.range(
+        "ring.crown_height_um",
+        r.crown_height_um,
+        0.0,
+        200.0,
+        false,
+        "µm",
+    )?;
     let half = 0.5 * b_mm;
-    let offset_mm = c.range("ring.profile_offset_mm", r.profile_offset_mm, -half, half, false, "mm (within the face width)")?;
-    let e2 = c.range("ring.youngs_modulus_gpa", r.youngs_modulus_gpa, 10.0, 1000.0, true, "GPa")? * 1e9;
+    let offset_mm = c.range(
+        "ring.profile_offset_mm",
+        r.profile_offset_mm,
+        -half,
+        half,
+        false,
+        "mm (within the face width)",
+    )?;
+    let e2 = c.range(
+        "ring.youngs_modulus_gpa",
+        r.youngs_modulus_gpa,
+        10.0,
+        1000.0,
+        true,
+        "GPa",
+    )? * 1e9;
     let nu2 = c.range("ring.poisson", r.poisson, 0.0, 0.499, false, "")?;
-    let rho2 = c.range("ring.density_kg_m3", r.density_kg_m3, 500.0, 25000.0, true, "kg/m³")?;
+    let rho2 = c.range(
+        "ring.density_kg_m3",
+        r.density_kg_m3,
+        500.0,
+        25000.0,
+        true,
+        "kg/m³",
+    )?;
     let b_m = b_mm * 1e-3;
     let d_m = d_mm * 1e-3;
     let r2 = 0.5 * engine.bore_m - 0.5 * d_m;
@@ -207,7 +331,13 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
                 message,
             };
             if t.headers[0] != "x_mm" || t.headers[1] != "h_um" {
-                return Err(at(1, format!("header must be 'x_mm, h_um', found '{}, {}'", t.headers[0], t.headers[1])));
+                return Err(at(
+                    1,
+                    format!(
+                        "header must be 'x_mm, h_um', found '{}, {}'",
+                        t.headers[0], t.headers[1]
+                    ),
+                ));
             }
             for i in 1..t.a.len() {
                 if t.a[i] <= t.a[i - 1] {
@@ -218,7 +348,11 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
             if t.a[0] > -half + tol || t.a[t.a.len() - 1] < half - tol {
                 return Err(at(
                     2,
-                    format!("the profile covers {} … {} mm: it must span the face, −{half} … {half} mm", t.a[0], t.a[t.a.len() - 1]),
+                    format!(
+                        "the profile covers {} … {} mm: it must span the face, −{half} … {half} mm",
+                        t.a[0],
+                        t.a[t.a.len() - 1]
+                    ),
                 ));
             }
             FaceProfile::Points {
@@ -239,18 +373,78 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
         elastic_pressure_pa: p_e,
     };
 
-    let e1 = c.range("liner.youngs_modulus_gpa", f.liner.youngs_modulus_gpa, 10.0, 1000.0, true, "GPa")? * 1e9;
+    let e1 = c.range(
+        "liner.youngs_modulus_gpa",
+        f.liner.youngs_modulus_gpa,
+        10.0,
+        1000.0,
+        true,
+        "GPa",
+    )? * 1e9;
     let nu1 = c.range("liner.poisson", f.liner.poisson, 0.0, 0.499, false, "")?;
 
     let l = &f.lubricant;
-    let eta0 = c.range("lubricant.viscosity_mpas", l.viscosity_mpas, ETA_INF_PA_S * 1e3 * 1.01, 1e5, true, "mPa·s (above Houpert's η∞ = 0.0631 mPa·s)")? * 1e-3;
-    let rho0 = c.range("lubricant.density_kg_m3", l.density_kg_m3, 300.0, 2000.0, true, "kg/m³")?;
-    let t0_c = c.range("lubricant.reference_temp_c", l.reference_temp_c, -40.0, 300.0, false, "°C")?;
-    let alpha = c.range("lubricant.pressure_viscosity_1_pa", l.pressure_viscosity_1_pa, 0.0, 1e-7, false, "1/Pa")?;
-    let beta = c.range("lubricant.temperature_viscosity_1_k", l.temperature_viscosity_1_k, 0.0, 0.2, false, "1/K")?;
-    let gamma = c.range("lubricant.thermal_expansion_1_k", l.thermal_expansion_1_k, 0.0, 0.01, false, "1/K")?;
-    let p_cav = c.range("lubricant.cavitation_pressure_bar", l.cavitation_pressure_bar, 0.0, 5.0, false, "bar (absolute)")? * BAR;
-    c.choice("lubricant.cavitation_model", &l.cavitation_model, &["swift_stieber"])?;
+    let eta0 = c.range(
+        "lubricant.viscosity_mpas",
+        l.viscosity_mpas,
+        ETA_INF_PA_S * 1e3 * 1.01,
+        1e5,
+        true,
+        "mPa·s (above Houpert's η∞ = 0.0631 mPa·s)",
+    )? * 1e-3;
+    let rho0 = c.range(
+        "lubricant.density_kg_m3",
+        l.density_kg_m3,
+        300.0,
+        2000.0,
+        true,
+        "kg/m³",
+    )?;
+    let t0_c = c.range(
+        "lubricant.reference_temp_c",
+        l.reference_temp_c,
+        -40.0,
+        300.0,
+        false,
+        "°C",
+    )?;
+    let alpha = c.range(
+        "lubricant.pressure_viscosity_1_pa",
+        l.pressure_viscosity_1_pa,
+        0.0,
+        1e-7,
+        false,
+        "1/Pa",
+    )?;
+    let beta = c.range(
+        "lubricant.temperature_viscosity_1_k",
+        l.temperature_viscosity_1_k,
+        0.0,
+        0.2,
+        false,
+        "1/K",
+    )?;
+    let gamma = c.range(
+        "lubricant.thermal_expansion_1_k",
+        l.thermal_expansion_1_k,
+        0.0,
+        0.01,
+        false,
+        "1/K",
+    )?;
+    let p_cav = c.range(
+        "lubricant.cavitation_pressure_bar",
+        l.cavitation_pressure_bar,
+        0.0,
+        5.0,
+        false,
+        "bar (absolute)",
+    )? * BAR;
+    c.choice(
+        "lubricant.cavitation_model",
+        &l.cavitation_model,
+        &["swift_stieber"],
+    )?;
     let lubricant = Lubricant {
         viscosity_pa_s: eta0,
         density_kg_m3: rho0,
@@ -261,71 +455,215 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
     };
 
     let t = &f.temperature;
-    let t_tdc = c.range("temperature.liner_tdc_c", t.liner_tdc_c, -40.0, 350.0, false, "°C")?;
-    let t_bdc = c.range("temperature.liner_bdc_c", t.liner_bdc_c, -40.0, 350.0, false, "°C")?;
+    let t_tdc = c.range(
+        "temperature.liner_tdc_c",
+        t.liner_tdc_c,
+        -40.0,
+        350.0,
+        false,
+        "°C",
+    )?;
+    let t_bdc = c.range(
+        "temperature.liner_bdc_c",
+        t.liner_bdc_c,
+        -40.0,
+        350.0,
+        false,
+        "°C",
+    )?;
 
     let s = &f.surface;
     let sigma = c.range("surface.sigma_um", s.sigma_um, 0.0, 20.0, true, "µm")? * 1e-6;
-    let xks = c.range("surface.xi_kappa_sigma", s.xi_kappa_sigma, 0.0, 1.0, true, "")?;
-    let sok = c.range("surface.sigma_over_kappa", s.sigma_over_kappa, 0.0, 1.0, true, "")?;
-    let tau0 = c.range("surface.eyring_stress_mpa", s.eyring_stress_mpa, 0.0, 200.0, false, "MPa")? * 1e6;
-    let zeta = c.range("surface.asperity_shear", s.asperity_shear, 0.0, 1.0, false, "")?;
-    let gt = match c.choice("surface.gt_functions", &s.gt_functions, &["polynomial", "exact"])? {
+    let xks = c.range(
+        "surface.xi_kappa_sigma",
+        s.xi_kappa_sigma,
+        0.0,
+        1.0,
+        true,
+        "",
+    )?;
+    let sok = c.range(
+        "surface.sigma_over_kappa",
+        s.sigma_over_kappa,
+        0.0,
+        1.0,
+        true,
+        "",
+    )?;
+    let tau0 = c.range(
+        "surface.eyring_stress_mpa",
+        s.eyring_stress_mpa,
+        0.0,
+        200.0,
+        false,
+        "MPa",
+    )? * 1e6;
+    let zeta = c.range(
+        "surface.asperity_shear",
+        s.asperity_shear,
+        0.0,
+        1.0,
+        false,
+        "",
+    )?;
+    let gt = match c.choice(
+        "surface.gt_functions",
+        &s.gt_functions,
+        &["polynomial", "exact"],
+    )? {
         "exact" => GtFunctions::Exact,
         _ => GtFunctions::Polynomial,
     };
 
     let p = &f.pressure;
-    let p_in = c.range("pressure.intake_pressure_bar", p.intake_pressure_bar, 0.0, 10.0, true, "bar")? * BAR;
-    let p_ex = c.range("pressure.exhaust_pressure_bar", p.exhaust_pressure_bar, 0.0, 10.0, true, "bar")? * BAR;
-    let p_cc = c.range("pressure.crankcase_pressure_bar", p.crankcase_pressure_bar, 0.0, 10.0, true, "bar")? * BAR;
+    let p_in = c.range(
+        "pressure.intake_pressure_bar",
+        p.intake_pressure_bar,
+        0.0,
+        10.0,
+        true,
+        "bar",
+    )? * BAR;
+    let p_ex = c.range(
+        "pressure.exhaust_pressure_bar",
+        p.exhaust_pressure_bar,
+        0.0,
+        10.0,
+        true,
+        "bar",
+    )? * BAR;
+    let p_cc = c.range(
+        "pressure.crankcase_pressure_bar",
+        p.crankcase_pressure_bar,
+        0.0,
+        10.0,
+        true,
+        "bar",
+    )? * BAR;
     let cylinder = engine.cylinder();
     let chamber = match c.choice("pressure.kind", &p.kind, &["motored", "wiebe", "csv"])? {
         "motored" => CylinderPressure::Motored {
             cylinder,
             intake_pa: p_in,
             exhaust_pa: p_ex,
-            exponent: c.range("pressure.polytropic_exponent", p.polytropic_exponent, 1.0, 1.67, false, "")?,
+            exponent: c.range(
+                "pressure.polytropic_exponent",
+                p.polytropic_exponent,
+                1.0,
+                1.67,
+                false,
+                "",
+            )?,
         },
         "wiebe" => {
             let target = match p.wiebe_heat_input_j {
-                Some(q) => WiebeTarget::HeatInputJ(c.range("pressure.wiebe_heat_input_j", q, 0.0, 1e5, true, "J")?),
+                Some(q) => WiebeTarget::HeatInputJ(c.range(
+                    "pressure.wiebe_heat_input_j",
+                    q,
+                    0.0,
+                    1e5,
+                    true,
+                    "J",
+                )?),
                 None => WiebeTarget::PeakPa(
-                    c.range("pressure.wiebe_peak_bar", p.wiebe_peak_bar, p_in / BAR * cr.powf(1.0), 400.0, true, "bar (above the compression pressure)")? * BAR,
+                    c.range(
+                        "pressure.wiebe_peak_bar",
+                        p.wiebe_peak_bar,
+                        p_in / BAR * cr.powf(1.0),
+                        400.0,
+                        true,
+                        "bar (above the compression pressure)",
+                    )? * BAR,
                 ),
             };
             let w = Wiebe {
-                start_deg: c.range("pressure.wiebe_start_deg", p.wiebe_start_deg, -90.0, 60.0, false, "deg")?,
-                duration_deg: c.range("pressure.wiebe_duration_deg", p.wiebe_duration_deg, 5.0, 150.0, false, "deg")?,
+                start_deg: c.range(
+                    "pressure.wiebe_start_deg",
+                    p.wiebe_start_deg,
+                    -90.0,
+                    60.0,
+                    false,
+                    "deg",
+                )?,
+                duration_deg: c.range(
+                    "pressure.wiebe_duration_deg",
+                    p.wiebe_duration_deg,
+                    5.0,
+                    150.0,
+                    false,
+                    "deg",
+                )?,
                 shape: c.range("pressure.wiebe_shape", p.wiebe_shape, 0.0, 10.0, false, "")?,
-                efficiency: c.range("pressure.wiebe_efficiency", p.wiebe_efficiency, 0.0, 20.0, true, "")?,
+                efficiency: c.range(
+                    "pressure.wiebe_efficiency",
+                    p.wiebe_efficiency,
+                    0.0,
+                    20.0,
+                    true,
+                    "",
+                )?,
                 gamma: c.range("pressure.wiebe_gamma", p.wiebe_gamma, 1.0, 1.67, true, "")?,
                 target,
             };
             CylinderPressure::wiebe(cylinder, p_in, p_ex, &w)
         }
         _ => {
-            let rel = p.file.as_deref().ok_or_else(|| c.fail("pressure.file", "(missing)", "a CSV file path, required when pressure.kind = \"csv\""))?;
+            let rel = p.file.as_deref().ok_or_else(|| {
+                c.fail(
+                    "pressure.file",
+                    "(missing)",
+                    "a CSV file path, required when pressure.kind = \"csv\"",
+                )
+            })?;
             let (shown, t) = read_data(lp, reader, "pressure.file", rel)?;
             pressure_trace_csv(&shown, &t)?
         }
     };
 
     let n = &f.numerics;
-    let step = c.range("numerics.crank_step_deg", n.crank_step_deg, 0.05, 5.0, false, "deg")?;
+    let step = c.range(
+        "numerics.crank_step_deg",
+        n.crank_step_deg,
+        0.05,
+        5.0,
+        false,
+        "deg",
+    )?;
     let per = 720.0 / step;
     if (per - per.round()).abs() > 1e-9 {
-        return Err(c.fail("numerics.crank_step_deg", step, "0.05 … 5 deg, dividing 720° into a whole number of steps"));
+        return Err(c.fail(
+            "numerics.crank_step_deg",
+            step,
+            "0.05 … 5 deg, dividing 720° into a whole number of steps",
+        ));
     }
     let numerics = NumericsParams {
         crank_step_deg: step,
         nodes_x: c.int_range("numerics.nodes_x", n.nodes_x, 11, 4001)?,
         nodes_theta: c.int_range("numerics.nodes_theta", n.nodes_theta, 8, 720)?,
         max_cycles: c.int_range("numerics.max_cycles", n.max_cycles, 2, 100)?,
-        periodicity_tol: c.range("numerics.periodicity_tol", n.periodicity_tol, 0.0, 0.1, true, "")?,
-        balance_tol: c.range("numerics.balance_tol", n.balance_tol, 1e-12, 1e-2, false, "")?,
+        periodicity_tol: c.range(
+            "numerics.periodicity_tol",
+            n.periodicity_tol,
+            0.0,
+            0.1,
+            true,
+            "",
+        )?,
+        balance_tol: c.range(
+            "numerics.balance_tol",
+            n.balance_tol,
+            1e-12,
+            1e-2,
+            false,
+            "",
+        )?,
     };
-    let model_name = c.choice("model.kind", &f.model.kind, &["rigid", "flexible", "blowby"])?;
+    let model_name = c.choice(
+        "model.kind",
+        &f.model.kind,
+        &["rigid", "flexible", "blowby"],
+    )?;
     let model = ModelKind::parse(model_name).unwrap_or_default();
 
     Ok(Params {

@@ -18,7 +18,14 @@ pub fn rheology() -> RheologyAt {
 }
 
 /// An isoviscous, incompressible problem.
-pub fn problem<'a>(h: &'a [f64], u: f64, squeeze: f64, p_top: f64, p_bot: f64, p_cav: f64) -> FilmProblem<'a> {
+pub fn problem<'a>(
+    h: &'a [f64],
+    u: f64,
+    squeeze: f64,
+    p_top: f64,
+    p_bot: f64,
+    p_cav: f64,
+) -> FilmProblem<'a> {
     FilmProblem {
         h_m: h,
         squeeze_m_s: squeeze,

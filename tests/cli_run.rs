@@ -1,0 +1,123 @@
+//! `ringlab run` and `ringlab sweep` on the shipped preset: the files, their
+//! columns and the summary keys the issue names.
+
+use std::process::Command;
+
+const PRESET: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/presets/crf450r_motored.toml");
+
+fn ringlab(args: &[&str]) -> (bool, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_ringlab"))
+        .args(args)
+        .output()
+        .expect("run ringlab");
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).to_string(),
+        String::from_utf8_lossy(&out.stderr).to_string(),
+    )
+}
+
+#[test]
+fn run_writes_cycle_and_summary() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let out = tmp.path().join("run");
+    let (ok, stdout, err) = ringlab(&[
+        "run",
+        PRESET,
+        "--out",
+        &out.to_string_lossy(),
+        "--fields",
+        "-30,0,30",
+    ]);
+    assert!(ok, "{err}");
+    assert!(stdout.contains("mean friction power"), "{stdout}");
+    let csv = std::fs::read_to_string(out.join("cycle.csv")).expect("cycle.csv");
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    for col in [
+        "crank_deg",
+        "time_s",
+        "piston_velocity_m_s",
+        "p_chamber_bar",
+        "h_min_um",
+        "lambda_min",
+        "w_hydro_N",
+        "w_asperity_N",
+        "load_applied_N",
+        "friction_viscous_N",
+        "friction_boundary_N",
+        "friction_total_N",
+        "power_friction_W",
+    ] {
+        assert!(header.contains(&col), "missing column {col}");
+    }
+    assert_eq!(csv.lines().count(), 721, "header + 720 steps");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    for key in [
+        "mean_power_friction_W",
+        "mean_power_viscous_W",
+        "mean_power_boundary_W",
+        "energy_friction_J",
+        "fmep_friction_kPa",
+        "min_h_um",
+        "min_h_crank_deg",
+        "mean_abs_friction_m45_45_N",
+        "mean_abs_friction_m45_0_N",
+        "mean_abs_friction_0_45_N",
+        "cycles",
+        "periodicity_residual",
+        "steps",
+        "wall_time_s",
+    ] {
+        assert!(
+            json.get(key).map(|v| v.is_number()).unwrap_or(false),
+            "summary lacks numeric {key}"
+        );
+    }
+    let fields = std::fs::read_to_string(out.join("fields.csv")).expect("fields.csv");
+    assert!(fields.starts_with("crank_deg,theta_deg,x_mm,h_um,p_MPa"));
+    assert_eq!(fields.lines().count(), 1 + 3 * 81);
+}
+
+#[test]
+fn sweep_writes_one_row_per_case() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let out = tmp.path().join("sweep");
+    let (ok, stdout, err) = ringlab(&[
+        "sweep",
+        PRESET,
+        "--vary",
+        "engine.speed_rpm=1500,3000",
+        "--out",
+        &out.to_string_lossy(),
+    ]);
+    assert!(ok, "{err}");
+    let csv = std::fs::read_to_string(out.join("sweep.csv")).expect("sweep.csv");
+    assert_eq!(csv.lines().count(), 3, "{csv}");
+    assert!(csv.starts_with("engine.speed_rpm,mean_power_friction_W"));
+    println!("{stdout}");
+    // Friction power rises with speed.
+    let p: Vec<f64> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(1).unwrap().parse().unwrap())
+        .collect();
+    assert!(p[1] > p[0]);
+}
+
+#[test]
+fn sweep_rejects_bad_case_before_running() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let out = tmp.path().join("sweep");
+    let (ok, _, err) = ringlab(&[
+        "sweep",
+        PRESET,
+        "--vary",
+        "engine.speed_rpm=3000,-5",
+        "--out",
+        &out.to_string_lossy(),
+    ]);
+    assert!(!ok);
+    assert!(err.contains("engine.speed_rpm = -5"), "{err}");
+    assert!(!out.exists());
+}
