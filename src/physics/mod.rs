@@ -4,10 +4,12 @@
 pub mod asperity;
 pub mod conjunction;
 pub mod cylinder_pressure;
+pub mod gas;
 pub mod face_profile;
 pub mod interp;
 pub mod kinematics;
 pub mod liner_temperature;
 pub mod lubricant;
 pub mod reynolds;
+pub mod ring;
 pub mod ring_tension;
