@@ -3,6 +3,7 @@
 
 pub mod balance;
 pub mod error;
+pub mod flexible;
 pub mod frame;
 pub mod history;
 pub mod params;

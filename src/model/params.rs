@@ -94,6 +94,8 @@ pub struct RingParams {
     pub density_kg_m3: f64,
     /// Elastic (tension) pressure p_e (Pa): from the gaps, or set directly.
     pub elastic_pressure_pa: f64,
+    /// Modal damping ratio of the flexible modes (−).
+    pub modal_damping_ratio: f64,
 }
 
 impl RingParams {

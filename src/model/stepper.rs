@@ -9,6 +9,7 @@
 //! cycle is the result.
 
 use super::error::SolveError;
+use super::flexible::FlexibleRing;
 use super::frame::{FieldFrame, Frame};
 use super::params::{ModelKind, Params};
 use super::rigid::{Boundary, RigidRing};
@@ -75,6 +76,7 @@ pub struct CycleResult {
 
 enum RingState {
     Rigid(Box<RigidRing>),
+    Flexible(Box<FlexibleRing>),
 }
 
 /// The resumable engine-cycle solver.
@@ -103,8 +105,9 @@ impl CycleStepper {
         let steps_per_cycle = params.steps_per_cycle();
         let dt_s = params.numerics.crank_step_deg.to_radians() / kin.omega_rad_s;
         let ring = match params.model {
-            ModelKind::Rigid | ModelKind::Flexible | ModelKind::Blowby => {
-                RingState::Rigid(Box::new(RigidRing::new(&params)))
+            ModelKind::Rigid => RingState::Rigid(Box::new(RigidRing::new(&params))),
+            ModelKind::Flexible | ModelKind::Blowby => {
+                RingState::Flexible(Box::new(FlexibleRing::new(&params)?))
             }
         };
         Ok(Self {
@@ -223,16 +226,20 @@ impl CycleStepper {
         frame.p_chamber_pa = ctx.p_chamber_pa;
         frame.liner_temp_k = temp_k;
         let want_fields = self.wants_fields(crank_deg);
+        let bc = Boundary {
+            p_top_pa: ctx.p_chamber_pa,
+            p_bot_pa: ctx.p_crankcase_pa,
+            p_back_pa: ctx.p_chamber_pa,
+        };
+        frame.p_top_pa = bc.p_top_pa;
+        frame.p_bottom_pa = bc.p_bot_pa;
+        frame.p_back_pa = bc.p_back_pa;
         let field = match &mut self.ring {
+            RingState::Flexible(ring) => {
+                ring.step(&ctx, &bc, &mut frame)?;
+                want_fields.then(|| ring.fields(crank_deg))
+            }
             RingState::Rigid(ring) => {
-                let bc = Boundary {
-                    p_top_pa: ctx.p_chamber_pa,
-                    p_bot_pa: ctx.p_crankcase_pa,
-                    p_back_pa: ctx.p_chamber_pa,
-                };
-                frame.p_top_pa = bc.p_top_pa;
-                frame.p_bottom_pa = bc.p_bot_pa;
-                frame.p_back_pa = bc.p_back_pa;
                 ring.step(&ctx, &bc, &mut frame)?;
                 want_fields.then(|| {
                     let c = ring.conjunction();
@@ -294,6 +301,7 @@ impl CycleStepper {
                     r.conjunction().film().nodes_m().to_vec(),
                     vec![std::f64::consts::PI],
                 ),
+                RingState::Flexible(r) => (r.nodes_x_m(), r.stations_theta_rad().to_vec()),
             };
             self.result = Some(CycleResult {
                 frames,

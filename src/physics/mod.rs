@@ -4,8 +4,8 @@
 pub mod asperity;
 pub mod conjunction;
 pub mod cylinder_pressure;
-pub mod gas;
 pub mod face_profile;
+pub mod gas;
 pub mod interp;
 pub mod kinematics;
 pub mod liner_temperature;

@@ -62,6 +62,8 @@ pub struct RingSection {
     pub youngs_modulus_gpa: f64,
     pub poisson: f64,
     pub density_kg_m3: f64,
+    /// Modal damping ratio of the ring's flexible modes (flexible models).
+    pub modal_damping_ratio: f64,
     /// Optional: set the elastic pressure directly instead of from the gaps.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub elastic_pressure_mpa: Option<f64>,
@@ -83,6 +85,7 @@ impl Default for RingSection {
             youngs_modulus_gpa: 203.0,
             poisson: 0.3,
             density_kg_m3: 7850.0,
+            modal_damping_ratio: 0.05,
             elastic_pressure_mpa: None,
             tangential_tension_n: None,
         }
@@ -250,7 +253,7 @@ impl Default for NumericsSection {
         Self {
             crank_step_deg: 1.0,
             nodes_x: 81,
-            nodes_theta: 72,
+            nodes_theta: 36,
             max_cycles: 8,
             periodicity_tol: 1e-3,
             balance_tol: 1e-6,

@@ -371,6 +371,14 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
         poisson: nu2,
         density_kg_m3: rho2,
         elastic_pressure_pa: p_e,
+        modal_damping_ratio: c.range(
+            "ring.modal_damping_ratio",
+            r.modal_damping_ratio,
+            0.0,
+            1.0,
+            false,
+            "",
+        )?,
     };
 
     let e1 = c.range(
@@ -640,7 +648,7 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
     let numerics = NumericsParams {
         crank_step_deg: step,
         nodes_x: c.int_range("numerics.nodes_x", n.nodes_x, 11, 4001)?,
-        nodes_theta: c.int_range("numerics.nodes_theta", n.nodes_theta, 8, 720)?,
+        nodes_theta: c.int_range("numerics.nodes_theta", n.nodes_theta, 12, 720)?,
         max_cycles: c.int_range("numerics.max_cycles", n.max_cycles, 2, 100)?,
         periodicity_tol: c.range(
             "numerics.periodicity_tol",

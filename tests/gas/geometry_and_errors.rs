@@ -6,7 +6,9 @@
 //! residual, iterations); and a violent transient (chamber 1 → 80 bar in one
 //! 1° step and back) is stepped with default options, conserving mass.
 
-use ringlab::physics::gas::{GasError, GasGeometry, GasNetwork, GasState, NetworkOptions, RingSeat};
+use ringlab::physics::gas::{
+    GasError, GasGeometry, GasNetwork, GasState, NetworkOptions, RingSeat,
+};
 use std::f64::consts::PI;
 
 #[test]

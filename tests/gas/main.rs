@@ -1,8 +1,8 @@
 //! The gas module's tests (one binary; each file checks one behaviour).
 
-mod common;
 mod blow_by_units;
 mod choked_flow;
+mod common;
 mod compressibility_factor;
 mod flow_derivatives;
 mod fm_regularisation;

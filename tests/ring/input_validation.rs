@@ -6,7 +6,9 @@
 use super::common;
 
 use common::{complete_ring, gapped_ring};
-use ringlab::physics::ring::{Closure, ModalRing, RingError, RingModel, MAX_ELEMENTS, MIN_ELEMENTS};
+use ringlab::physics::ring::{
+    Closure, ModalRing, RingError, RingModel, MAX_ELEMENTS, MIN_ELEMENTS,
+};
 
 #[test]
 fn bad_geometry_is_rejected() {

@@ -8,7 +8,9 @@
 use super::common;
 
 use common::{complete_ring, gapped_ring};
-use ringlab::physics::ring::{Closure, ModeKind, RigidMotion, RingGeometry, RingModel, N_RIGID_MODES};
+use ringlab::physics::ring::{
+    Closure, ModeKind, RigidMotion, RingGeometry, RingModel, N_RIGID_MODES,
+};
 
 fn check(g: RingGeometry, closure: Closure) {
     let model = RingModel::new(g, closure, 72).expect("valid ring");

@@ -1,0 +1,376 @@
+//! Model (ii): the flexible ring (PHYSICS.md §3, §9; seed eqs. 24–25).
+//!
+//! The ring is the free–free curved beam of `physics::ring` (C¹ curved-beam
+//! finite elements over the arc outside the end gap, modal superposition of
+//! the 3 rigid-body and the lowest flexible modes, Newmark average
+//! acceleration). The film is solved at every node ("station") of the ring
+//! mesh, with the local clearance
+//!
+//! ```text
+//! c(θ) = h_m + Δ(θ),   Δ = −(u − ū)   (u outward, ū its mean over the arc)
+//! ```
+//!
+//! and the radial load per unit length f_R(θ) = (p_e + P_back) b − w_h − w_a
+//! drives the ring. h_m follows from the global balance (the ring's mean
+//! radial motion, with its inertia), the deflection from the ring's
+//! dynamics.
+//!
+//! # Coupling at each crank step
+//!
+//! A joint Newton iteration: the films at all stations are solved at the
+//! current (h_m, u); each returns its stiffness k_j = −∂(w_h + w_a)/∂c
+//! (including the squeeze through Newmark's ċ = (2/Δt)(c − c_old) − ċ_old).
+//! h_m is corrected by the global Newton step, and the ring is re-stepped
+//! from its start-of-step state with the loads linearised about the current
+//! iterate (k_j as a restoring foundation). The step is accepted when the
+//! global balance holds to the balance tolerance and the total load and the
+//! deflection change by less than 1e−4 relative between iterations.
+
+use super::error::SolveError;
+use super::frame::{FieldFrame, Frame};
+use super::history::History;
+use super::params::Params;
+use super::rigid::{Boundary, INITIAL_CLEARANCE_M};
+use super::step_context::StepContext;
+use crate::physics::conjunction::{Conjunction, StationLoads, StationState};
+use crate::physics::ring::{
+    Closure, ModalRing, ModalState, ModalWorkspace, RingGeometry, RingModel,
+};
+
+/// Coupling tolerance on the relative change of load and deflection.
+pub const COUPLING_TOL: f64 = 1e-4;
+const MAX_COUPLING_ITERATIONS: u32 = 60;
+
+/// Flexible modes retained in the modal model.
+pub const RETAINED_FLEXIBLE_MODES: usize = 16;
+
+/// Builds the ring model (free–free, with its closed end gap) from the
+/// parameters.
+pub fn ring_model(p: &Params) -> Result<RingModel, SolveError> {
+    let r2 = p.ring.centroid_radius_m(p.engine.bore_m);
+    let geom = RingGeometry {
+        centroid_radius_m: r2,
+        face_width_m: p.ring.face_width_m,
+        radial_thickness_m: p.ring.radial_thickness_m,
+        youngs_modulus_pa: p.ring.youngs_modulus_pa,
+        density_kg_m3: p.ring.density_kg_m3,
+        gap_angle_rad: (p.ring.closed_gap_m / r2).max(1e-6),
+    };
+    RingModel::new(geom, Closure::Gapped, p.numerics.nodes_theta)
+        .map_err(|e| SolveError::Ring(e.to_string()))
+}
+
+/// The flexible ring's state between steps.
+pub struct FlexibleRing {
+    stations: Vec<Conjunction>,
+    modal: ModalRing,
+    state: ModalState,
+    next: ModalState,
+    ws: ModalWorkspace,
+    theta: Vec<f64>,
+    trib: Vec<f64>,
+    total_len: f64,
+    history: History,
+    b_m: f64,
+    p_e: f64,
+    m_per_len: f64,
+    p_cav: f64,
+    piezo: bool,
+    tol: f64,
+    sigma: f64,
+    circ: f64,
+    u: Vec<f64>,
+    u_old: Vec<f64>,
+    udot_old: Vec<f64>,
+    u_new: Vec<f64>,
+    k: Vec<f64>,
+    load: Vec<f64>,
+    zeros: Vec<f64>,
+    loads: Vec<StationLoads>,
+    states: Vec<StationState>,
+    delta: Vec<f64>,
+}
+
+impl FlexibleRing {
+    /// A flexible ring at rest, film stations at the ring nodes.
+    pub fn new(p: &Params) -> Result<Self, SolveError> {
+        let model = ring_model(p)?;
+        let n_flex = RETAINED_FLEXIBLE_MODES;
+        let modes = model
+            .lowest_modes(n_flex)
+            .map_err(|e| SolveError::Ring(e.to_string()))?;
+        let modal = ModalRing::new(&model, &modes, n_flex, p.ring.modal_damping_ratio)
+            .map_err(|e| SolveError::Ring(e.to_string()))?;
+        let base = Conjunction::new(
+            p.numerics.nodes_x,
+            p.ring.face_width_m,
+            &p.ring.profile,
+            p.asperity_model(),
+            p.boundary,
+        );
+        let n = model.n_stations();
+        let trib = model.tributary_lengths_m().to_vec();
+        let total_len: f64 = trib.iter().sum();
+        let state = modal.rest_state();
+        Ok(Self {
+            stations: vec![base; n],
+            next: state.clone(),
+            ws: modal.workspace(),
+            state,
+            modal,
+            theta: model.stations().to_vec(),
+            trib,
+            total_len,
+            history: History::default(),
+            b_m: p.ring.face_width_m,
+            p_e: p.ring.elastic_pressure_pa,
+            m_per_len: p.ring.mass_per_length_kg_m(),
+            p_cav: p.cavitation_pressure_pa,
+            piezo: p.piezo_viscous,
+            tol: p.numerics.balance_tol,
+            sigma: p.sigma_m,
+            circ: p.circumference_m(),
+            u: vec![0.0; n],
+            u_old: vec![0.0; n],
+            udot_old: vec![0.0; n],
+            u_new: vec![0.0; n],
+            k: vec![0.0; n],
+            load: vec![0.0; n],
+            zeros: vec![0.0; n],
+            loads: vec![StationLoads::default(); n],
+            states: Vec::with_capacity(n),
+            delta: vec![0.0; n],
+        })
+    }
+
+    /// Station angles θ (rad), θ = 0 at the middle of the end gap.
+    pub fn stations_theta_rad(&self) -> &[f64] {
+        &self.theta
+    }
+
+    /// Face nodes (m).
+    pub fn nodes_x_m(&self) -> Vec<f64> {
+        self.stations[0].film().nodes_m().to_vec()
+    }
+
+    fn mean(&self, v: &[f64]) -> f64 {
+        v.iter().zip(&self.trib).map(|(a, l)| a * l).sum::<f64>() / self.total_len
+    }
+
+    /// The fields of the last step.
+    pub fn fields(&self, crank_deg: f64) -> FieldFrame {
+        let mut h = Vec::new();
+        let mut p = Vec::new();
+        let mut cav = Vec::new();
+        for s in &self.stations {
+            h.extend(s.film_thickness_m().iter().map(|&v| v as f32));
+            p.extend(s.film().pressure_pa().iter().map(|&v| v as f32));
+            cav.extend_from_slice(s.film().cavitated());
+        }
+        FieldFrame {
+            crank_deg,
+            h_m: h,
+            p_pa: p,
+            cavitated: cav,
+            deflection_m: self.delta.iter().map(|&v| v as f32).collect(),
+        }
+    }
+
+    /// Advances one step.
+    pub fn step(
+        &mut self,
+        ctx: &StepContext,
+        bc: &Boundary,
+        frame: &mut Frame,
+    ) -> Result<(), SolveError> {
+        if self.history.h1.is_none() {
+            self.history.push(INITIAL_CLEARANCE_M);
+        }
+        let dt = ctx.dt_s;
+        let rates = self.history.rates(dt);
+        let applied = (self.p_e + bc.p_back_pa) * self.b_m;
+        let mut h = self.history.predict().unwrap_or(INITIAL_CLEARANCE_M);
+        self.modal
+            .radial_displacement_into(&self.state, &mut self.u_old)
+            .map_err(|e| SolveError::Ring(e.to_string()))?;
+        self.modal
+            .radial_velocity_into(&self.state, &mut self.udot_old)
+            .map_err(|e| SolveError::Ring(e.to_string()))?;
+        self.u.copy_from_slice(&self.u_old);
+        let n = self.u.len();
+        let mut prev_total = f64::NAN;
+        let mut converged = false;
+        let mut iterations = 0;
+        let mut last_reason = String::new();
+        for it in 1..=MAX_COUPLING_ITERATIONS {
+            iterations = it;
+            let ubar = self.mean(&self.u);
+            let udot: Vec<f64> = (0..n)
+                .map(|j| 2.0 / dt * (self.u[j] - self.u_old[j]) - self.udot_old[j])
+                .collect();
+            let udotbar = self.mean(&udot);
+            self.states.clear();
+            for j in 0..n {
+                let c = (h - (self.u[j] - ubar)).max(1e-9);
+                self.states.push(StationState {
+                    clearance_m: c,
+                    squeeze_m_s: rates.velocity(h) - (udot[j] - udotbar),
+                    dsqueeze_dclearance_1_s: 2.0 / dt,
+                    sliding_m_s: ctx.sliding_m_s,
+                    p_top_pa: bc.p_top_pa,
+                    p_bot_pa: bc.p_bot_pa,
+                    p_cav_pa: self.p_cav,
+                    rheology: ctx.rheology,
+                    piezo: self.piezo,
+                    // Lagged rheology (one Newton update per coupling
+                    // iteration); converged at every evaluation should the
+                    // coupling linger (an active-set flip-flop between lagged
+                    // iterations).
+                    rheology_iterations: if it <= 8 { 1 } else { 0 },
+                });
+            }
+            solve_stations(&mut self.stations, &self.states, &mut self.loads).map_err(
+                |source| SolveError::Film {
+                    crank_deg: ctx.crank_deg,
+                    source,
+                },
+            )?;
+            let mut r = 0.0;
+            let mut dr = 0.0;
+            let mut total = 0.0;
+            let mut settled = true;
+            for j in 0..n {
+                let l = &self.loads[j];
+                let w = l.w_hydro + l.w_asperity;
+                self.k[j] = (-(l.dw_hydro + l.dw_asperity)).max(0.0);
+                r += self.trib[j] * (applied - w);
+                dr += self.trib[j] * self.k[j];
+                total += self.trib[j] * w;
+                settled &= l.film.rheology_change < 1e-6;
+            }
+            r += self.m_per_len * self.total_len * rates.acceleration(h);
+            dr += self.m_per_len * self.total_len * rates.c;
+            let scale = self.total_len * applied.abs().max(total / self.total_len);
+            let dh = if dr > 0.0 { -r / dr } else { 0.0 };
+            let h_new = (h + dh).clamp(0.2 * h, 5.0 * h);
+            for j in 0..n {
+                let f = applied - self.loads[j].w_hydro - self.loads[j].w_asperity;
+                self.load[j] = f + self.k[j] * (h_new - h) + self.k[j] * self.u[j];
+            }
+            self.modal
+                .step_into(
+                    &self.state,
+                    dt,
+                    &self.load,
+                    &self.k,
+                    &self.zeros,
+                    &mut self.ws,
+                    &mut self.next,
+                )
+                .map_err(|e| SolveError::Ring(e.to_string()))?;
+            self.modal
+                .radial_displacement_into(&self.next, &mut self.u_new)
+                .map_err(|e| SolveError::Ring(e.to_string()))?;
+            // Convergence of the deflection Δ = −(u − ū): the mean ū is
+            // carried by h_m and does not reach the film.
+            let ubar_new = self.mean(&self.u_new);
+            let dmax = self
+                .u_new
+                .iter()
+                .map(|v| (v - ubar_new).abs())
+                .fold(0.0, f64::max);
+            let du = self
+                .u_new
+                .iter()
+                .zip(&self.u)
+                .map(|(a, b)| ((a - ubar_new) - (b - ubar)).abs())
+                .fold(0.0, f64::max);
+            let du_rel = du / dmax.max(0.01 * h);
+            let dl_rel = ((total - prev_total) / total).abs();
+            let balanced = r.abs() <= self.tol * scale;
+            last_reason = format!(
+                "after {it} iterations: balance residual {:.2e} of the load, load change {:.2e}, deflection change {:.2e}",
+                r.abs() / scale,
+                dl_rel,
+                du_rel
+            );
+            if balanced && du_rel < COUPLING_TOL && dl_rel < COUPLING_TOL && settled {
+                converged = true;
+                break;
+            }
+            prev_total = total;
+            h = h_new;
+            self.u.copy_from_slice(&self.u_new);
+        }
+        if !converged {
+            return Err(SolveError::Coupling {
+                crank_deg: ctx.crank_deg,
+                reason: last_reason,
+            });
+        }
+        // Accept: the loads were evaluated at (h, u); the ring state from them.
+        std::mem::swap(&mut self.state, &mut self.next);
+        self.history.push(h);
+        let ubar = self.mean(&self.u);
+        let mut sums = StationLoads::default();
+        let mut h_min = f64::INFINITY;
+        let mut j_min = 0;
+        for j in 0..n {
+            self.delta[j] = -(self.u[j] - ubar);
+            let mut l = self.loads[j];
+            self.stations[j].friction(&self.states[j], &mut l);
+            let w = self.trib[j] * self.circ / self.total_len;
+            sums.w_hydro += w * l.w_hydro;
+            sums.w_asperity += w * l.w_asperity;
+            sums.friction_viscous += w * l.friction_viscous;
+            sums.friction_boundary += w * l.friction_boundary;
+            sums.film.p_max_pa = sums.film.p_max_pa.max(l.film.p_max_pa);
+            if l.h_min_m < h_min {
+                h_min = l.h_min_m;
+                j_min = j;
+            }
+        }
+        frame.h_m_m = h;
+        frame.h_min_m = h_min;
+        frame.lambda_min = h_min / self.sigma;
+        frame.w_hydro_n = sums.w_hydro;
+        frame.w_asperity_n = sums.w_asperity;
+        frame.load_applied_n = applied * self.circ;
+        frame.friction_viscous_n = sums.friction_viscous;
+        frame.friction_boundary_n = sums.friction_boundary;
+        frame.p_max_film_pa = sums.film.p_max_pa;
+        frame.balance_iterations = iterations;
+        frame.coupling_iterations = iterations;
+        frame.ring_strain_energy_j = self.modal.strain_energy_j(&self.state).unwrap_or(f64::NAN);
+        frame.deflection_at_hmin_m = self.delta[j_min];
+        frame.deflection_max_m = self.delta.iter().map(|v| v.abs()).fold(0.0, f64::max);
+        Ok(())
+    }
+}
+
+/// Solves the film at every station (in parallel on native builds).
+fn solve_stations(
+    stations: &mut [Conjunction],
+    states: &[StationState],
+    out: &mut [StationLoads],
+) -> Result<(), crate::physics::reynolds::FilmError> {
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        use rayon::prelude::*;
+        stations
+            .par_iter_mut()
+            .zip(states.par_iter())
+            .zip(out.par_iter_mut())
+            .try_for_each(|((c, s), o)| {
+                *o = c.loads(s)?;
+                Ok(())
+            })
+    }
+    #[cfg(target_arch = "wasm32")]
+    {
+        for ((c, s), o) in stations.iter_mut().zip(states).zip(out.iter_mut()) {
+            *o = c.loads(s)?;
+        }
+        Ok(())
+    }
+}
