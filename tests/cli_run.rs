@@ -121,3 +121,37 @@ fn sweep_rejects_bad_case_before_running() {
     assert!(err.contains("engine.speed_rpm = -5"), "{err}");
     assert!(!out.exists());
 }
+
+#[test]
+fn modes_prints_and_writes_frequencies() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let out = tmp.path().join("modes");
+    let (ok, stdout, err) = ringlab(&[
+        "modes",
+        PRESET,
+        "--count",
+        "4",
+        "--out",
+        &out.to_string_lossy(),
+    ]);
+    assert!(ok, "{err}");
+    assert!(
+        stdout.contains("rigid body") && stdout.contains("flexible"),
+        "{stdout}"
+    );
+    let csv = std::fs::read_to_string(out.join("modes.csv")).expect("modes.csv");
+    // 3 rigid + 4 flexible modes, 37 stations each, plus the header.
+    assert_eq!(csv.lines().count(), 1 + 7 * 37);
+    // The lowest flexible mode of the gapped ring lies in the 100–300 Hz band
+    // (the ring-model tests pin it to 167.5 Hz and prove its convergence).
+    let f: f64 = csv
+        .lines()
+        .find(|l| l.starts_with("3,"))
+        .unwrap()
+        .split(',')
+        .nth(1)
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(f > 100.0 && f < 300.0, "{f}");
+}

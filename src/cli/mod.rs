@@ -2,6 +2,7 @@
 //! subcommand validates everything before it writes anything.
 
 mod bench;
+mod modes;
 mod run;
 mod sweep;
 mod table;
@@ -23,6 +24,8 @@ enum Command {
     Run(run::RunArgs),
     /// Runs a set of cases varying preset keys; one summary row per case.
     Sweep(sweep::SweepArgs),
+    /// The installed ring's in-plane natural frequencies and mode shapes.
+    Modes(modes::ModesArgs),
     /// Times the solver: one Reynolds solve and whole cycles.
     Bench(bench::BenchArgs),
 }
@@ -54,9 +57,10 @@ where
     match cli.command {
         Some(Command::Run(a)) => run::run(&a),
         Some(Command::Sweep(a)) => sweep::sweep(&a),
+        Some(Command::Modes(a)) => modes::modes(&a),
         Some(Command::Bench(a)) => bench::bench(&a),
         None => {
-            println!("ringlab: give a command (run, sweep, bench); see `ringlab --help`.");
+            println!("ringlab: give a command (run, sweep, modes, bench); see `ringlab --help`.");
             println!("Example: ringlab run presets/crf450r_motored.toml");
             Ok(())
         }
