@@ -2,8 +2,8 @@
 //! one rigid-ring engine cycle on the shipped motored preset.
 //! Run with `cargo bench`.
 
+use ringlab::model::bench_case::mid_stroke_station as station;
 use ringlab::model::{CycleStepper, Params, StepStatus};
-use ringlab::physics::conjunction::{Conjunction, StationState};
 use ringlab::preset::{load_preset, to_params};
 
 fn main() {
@@ -17,33 +17,6 @@ fn params() -> Params {
     )
     .expect("preset");
     to_params(&lp).expect("params")
-}
-
-fn station(p: &Params) -> (Conjunction, StationState) {
-    let kin = p.engine.kinematics();
-    let phi = (-90.0_f64).to_radians();
-    let conj = Conjunction::new(
-        p.numerics.nodes_x,
-        p.ring.face_width_m,
-        &p.ring.profile,
-        p.asperity_model(),
-        p.boundary,
-    );
-    let st = StationState {
-        clearance_m: 1e-6,
-        squeeze_m_s: -1e-4,
-        dsqueeze_dclearance_1_s: 1e4,
-        sliding_m_s: kin.sliding_velocity_m_s(phi),
-        p_top_pa: p.chamber_pressure.at(-90.0),
-        p_bot_pa: p.crankcase_pressure_pa,
-        p_cav_pa: p.cavitation_pressure_pa,
-        rheology: p
-            .lubricant
-            .at_temperature(p.liner_temperature.at(kin.displacement_m(phi))),
-        piezo: true,
-        rheology_iterations: 0,
-    };
-    (conj, st)
 }
 
 /// One film solve from scratch (no warm start) at mid-stroke, 81 nodes.

@@ -2,21 +2,8 @@
 //! and key with the allowed range, a non-zero exit, and no output in DIR.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
-
-const PRESET: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/presets/crf450r_motored.toml");
-
-fn ringlab(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_ringlab"))
-        .args(args)
-        .output()
-        .expect("run ringlab");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).to_string(),
-        String::from_utf8_lossy(&out.stderr).to_string(),
-    )
-}
+mod common_cli;
+use common_cli::{ringlab, PRESET};
 
 fn write_preset(dir: &Path, name: &str, edit: impl Fn(String) -> String) -> PathBuf {
     let text = std::fs::read_to_string(PRESET).expect("preset");

@@ -1,21 +1,8 @@
 //! `ringlab run` and `ringlab sweep` on the shipped preset: the files, their
 //! columns and the summary keys the issue names.
 
-use std::process::Command;
-
-const PRESET: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/presets/crf450r_motored.toml");
-
-fn ringlab(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_ringlab"))
-        .args(args)
-        .output()
-        .expect("run ringlab");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).to_string(),
-        String::from_utf8_lossy(&out.stderr).to_string(),
-    )
-}
+mod common_cli;
+use common_cli::{ringlab, PRESET};
 
 #[test]
 fn run_writes_cycle_and_summary() {

@@ -2,7 +2,6 @@
 //! Reynolds solve at the preset's grid, and whole cycles per model.
 
 use crate::model::{CycleStepper, ModelKind};
-use crate::physics::conjunction::{Conjunction, StationState};
 use clap::Args;
 use std::time::Instant;
 
@@ -24,28 +23,7 @@ pub struct BenchArgs {
 pub fn bench(a: &BenchArgs) -> anyhow::Result<()> {
     let (_, params) = super::load_params(&a.preset, None, &a.sets)?;
     // One film solve at mid-stroke (φ = −90°, h_m = 1 µm, piezo-viscous).
-    let kin = params.engine.kinematics();
-    let phi = (-90.0_f64).to_radians();
-    let temp = params.liner_temperature.at(kin.displacement_m(phi));
-    let mut conj = Conjunction::new(
-        params.numerics.nodes_x,
-        params.ring.face_width_m,
-        &params.ring.profile,
-        params.asperity_model(),
-        params.boundary,
-    );
-    let st = StationState {
-        clearance_m: 1e-6,
-        squeeze_m_s: -1e-4,
-        dsqueeze_dclearance_1_s: 1e4,
-        sliding_m_s: kin.sliding_velocity_m_s(phi),
-        p_top_pa: params.chamber_pressure.at(-90.0),
-        p_bot_pa: params.crankcase_pressure_pa,
-        p_cav_pa: params.cavitation_pressure_pa,
-        rheology: params.lubricant.at_temperature(temp),
-        piezo: params.piezo_viscous,
-        rheology_iterations: 0,
-    };
+    let (mut conj, st) = crate::model::bench_case::mid_stroke_station(&params);
     let n = 20_000;
     // Cold solves (warm start forgotten) and warm solves (as inside a step).
     let t0 = Instant::now();

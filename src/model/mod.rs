@@ -2,6 +2,7 @@
 //! stepper that drives them over the engine cycle.
 
 pub mod balance;
+pub mod bench_case;
 pub mod error;
 pub mod flexible;
 pub mod frame;
