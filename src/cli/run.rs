@@ -198,6 +198,22 @@ fn print_report(r: &CycleResult, p: &crate::model::Params) {
         sig(s.mean_abs_friction_m45_0_N, 4),
         sig(s.mean_abs_friction_0_45_N, 4)
     );
+    if s.mean_power_gas_W.is_finite() {
+        println!(
+            "gas power loss {} W ({}× the friction power), blow-by {:.3e} kg/cycle = {} L/min (101 325 Pa, 293.15 K); ring on its lower flank {:.0} % of the cycle",
+            sig(s.mean_power_gas_W, 4),
+            sig(s.gas_to_friction_ratio, 3),
+            s.blowby_kg_per_cycle,
+            sig(s.blowby_l_min, 3),
+            100.0 * s.fraction_lower_flank
+        );
+    }
+    if s.mean_strain_energy_J.is_finite() {
+        println!(
+            "ring strain energy: cycle mean {:.3e} J; film–ring coupling {:.1} iterations per step (max {})",
+            s.mean_strain_energy_J, s.mean_coupling_iterations, s.max_coupling_iterations
+        );
+    }
     println!(
         "{} cycles ({}periodic, residual {:.2e}), {} steps, {:.1} force-balance iterations per step, {:.3} s",
         s.cycles,

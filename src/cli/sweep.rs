@@ -39,6 +39,10 @@ pub fn summary_columns(s: &Summary) -> Vec<(&'static str, f64)> {
         ("mean_abs_friction_m45_0_N", s.mean_abs_friction_m45_0_N),
         ("mean_abs_friction_0_45_N", s.mean_abs_friction_0_45_N),
         ("mean_strain_energy_J", s.mean_strain_energy_J),
+        ("mean_power_gas_W", s.mean_power_gas_W),
+        ("gas_to_friction_ratio", s.gas_to_friction_ratio),
+        ("blowby_kg_per_cycle", s.blowby_kg_per_cycle),
+        ("blowby_l_min", s.blowby_l_min),
         ("cycles", s.cycles as f64),
         ("periodicity_residual", s.periodicity_residual),
         ("wall_time_s", s.wall_time_s),
@@ -131,6 +135,8 @@ pub fn sweep(a: &SweepArgs) -> anyhow::Result<()> {
         row.push(format!("{:.0}", 100.0 * s.boundary_share));
         row.push(sig(s.min_h_um, 3));
         row.push(sig(s.mean_abs_friction_m45_45_N, 4));
+        row.push(sig(s.mean_power_gas_W, 4));
+        row.push(sig(s.gas_to_friction_ratio, 3));
         row.push(format!("{}", s.cycles));
         rows.push(row);
     }

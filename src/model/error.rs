@@ -7,12 +7,8 @@ use thiserror::Error;
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum SolveError {
     /// The film solve failed.
-    #[error("film solve failed at crank angle {crank_deg:.2}°: {source}")]
-    Film {
-        crank_deg: f64,
-        #[source]
-        source: FilmError,
-    },
+    #[error("film solve failed at crank angle {crank_deg:.2}°: {cause}")]
+    Film { crank_deg: f64, cause: FilmError },
     /// The radial force balance found no root or did not converge.
     #[error("radial force balance did not converge at crank angle {crank_deg:.2}°: {reason}")]
     Balance { crank_deg: f64, reason: String },

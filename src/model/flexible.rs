@@ -39,7 +39,7 @@ use crate::physics::ring::{
 
 /// Coupling tolerance on the relative change of load and deflection.
 pub const COUPLING_TOL: f64 = 1e-4;
-const MAX_COUPLING_ITERATIONS: u32 = 60;
+const MAX_COUPLING_ITERATIONS: u32 = 200;
 
 /// Flexible modes retained in the modal model.
 pub const RETAINED_FLEXIBLE_MODES: usize = 16;
@@ -62,6 +62,10 @@ pub fn ring_model(p: &Params) -> Result<RingModel, SolveError> {
 
 /// The flexible ring's state between steps.
 pub struct FlexibleRing {
+    /// A rigid ring (no deflection) in an out-of-round bore.
+    rigid: bool,
+    /// Bore radius deviation at the stations, mean removed (m).
+    bore_gap: Vec<f64>,
     stations: Vec<Conjunction>,
     modal: ModalRing,
     state: ModalState,
@@ -92,8 +96,9 @@ pub struct FlexibleRing {
 }
 
 impl FlexibleRing {
-    /// A flexible ring at rest, film stations at the ring nodes.
-    pub fn new(p: &Params) -> Result<Self, SolveError> {
+    /// A flexible ring at rest, film stations at the ring nodes; with
+    /// `rigid` the ring does not deflect (model i in an out-of-round bore).
+    pub fn new(p: &Params, rigid: bool) -> Result<Self, SolveError> {
         let model = ring_model(p)?;
         let n_flex = RETAINED_FLEXIBLE_MODES;
         let modes = model
@@ -112,7 +117,12 @@ impl FlexibleRing {
         let trib = model.tributary_lengths_m().to_vec();
         let total_len: f64 = trib.iter().sum();
         let state = modal.rest_state();
+        let theta = model.stations();
+        let raw: Vec<f64> = theta.iter().map(|&t| p.bore_deviation_m(t)).collect();
+        let mean_raw = raw.iter().zip(&trib).map(|(a, l)| a * l).sum::<f64>() / total_len;
         Ok(Self {
+            rigid,
+            bore_gap: raw.iter().map(|v| v - mean_raw).collect(),
             stations: vec![base; n],
             next: state.clone(),
             ws: modal.workspace(),
@@ -183,8 +193,10 @@ impl FlexibleRing {
         bc: &Boundary,
         frame: &mut Frame,
     ) -> Result<(), SolveError> {
+        // The bore's tightest point must start with a film too.
+        let tightest = self.bore_gap.iter().copied().fold(0.0, f64::min);
         if self.history.h1.is_none() {
-            self.history.push(INITIAL_CLEARANCE_M);
+            self.history.push(INITIAL_CLEARANCE_M - tightest);
         }
         let dt = ctx.dt_s;
         let rates = self.history.rates(dt);
@@ -198,7 +210,17 @@ impl FlexibleRing {
             .map_err(|e| SolveError::Ring(e.to_string()))?;
         self.u.copy_from_slice(&self.u_old);
         let n = self.u.len();
+        // Start from a clearance that leaves a film at the tightest station.
+        let ubar0 = self.mean(&self.u);
+        let offset0 = (0..n)
+            .map(|j| self.bore_gap[j] - (self.u[j] - ubar0))
+            .fold(f64::INFINITY, f64::min);
+        h = h.max(1e-8 - offset0);
         let mut prev_total = f64::NAN;
+        let mut last_good: Option<(f64, Vec<f64>)> = None;
+        // Step length of the coupled Newton update: halved after an iterate
+        // whose film had no finite pressure, regained after a good one.
+        let mut damp: f64 = 1.0;
         let mut converged = false;
         let mut iterations = 0;
         let mut last_reason = String::new();
@@ -211,7 +233,7 @@ impl FlexibleRing {
             let udotbar = self.mean(&udot);
             self.states.clear();
             for j in 0..n {
-                let c = (h - (self.u[j] - ubar)).max(1e-9);
+                let c = (h - (self.u[j] - ubar) + self.bore_gap[j]).max(1e-9);
                 self.states.push(StationState {
                     clearance_m: c,
                     squeeze_m_s: rates.velocity(h) - (udot[j] - udotbar),
@@ -229,12 +251,42 @@ impl FlexibleRing {
                     rheology_iterations: if it <= 8 { 1 } else { 0 },
                 });
             }
-            solve_stations(&mut self.stations, &self.states, &mut self.loads).map_err(
-                |source| SolveError::Film {
-                    crank_deg: ctx.crank_deg,
-                    source,
-                },
-            )?;
+            if std::env::var("RINGLAB_DEBUG").is_ok() {
+                let cs: Vec<String> = self
+                    .states
+                    .iter()
+                    .map(|s| format!("{:.3e}/{:.2e}", s.clearance_m, s.squeeze_m_s))
+                    .collect();
+                eprintln!("it {it} h {h:.4e}: {}", cs.join(" "));
+            }
+            match solve_stations(&mut self.stations, &self.states, &mut self.loads) {
+                Ok(()) => {}
+                Err(e) if e.is_unbounded_pressure() => {
+                    // Some station's film has no finite pressure at this
+                    // iterate: back off towards the last good iterate (or
+                    // open the film) and try again.
+                    damp = (0.5 * damp).max(1.0 / 64.0);
+                    match &last_good {
+                        Some((h_ok, u_ok)) => {
+                            h = 0.5 * (h + h_ok);
+                            for j in 0..n {
+                                self.u[j] = 0.5 * (self.u[j] + u_ok[j]);
+                            }
+                        }
+                        None => h += 0.5 * h.max(1e-8),
+                    }
+                    last_reason = format!("after {it} iterations: a station's film pressure had no finite solution ({e})");
+                    continue;
+                }
+                Err(cause) => {
+                    return Err(SolveError::Film {
+                        crank_deg: ctx.crank_deg,
+                        cause,
+                    })
+                }
+            }
+            last_good = Some((h, self.u.clone()));
+            damp = (2.0 * damp).min(1.0);
             let mut r = 0.0;
             let mut dr = 0.0;
             let mut total = 0.0;
@@ -252,25 +304,35 @@ impl FlexibleRing {
             dr += self.m_per_len * self.total_len * rates.c;
             let scale = self.total_len * applied.abs().max(total / self.total_len);
             let dh = if dr > 0.0 { -r / dr } else { 0.0 };
-            let h_new = (h + dh).clamp(0.2 * h, 5.0 * h);
+            // Keep the smallest clearance positive: it may shrink at most 5×
+            // (or grow 5×) in one iteration.
+            let offset = (0..n)
+                .map(|j| self.bore_gap[j] - (self.u[j] - ubar))
+                .fold(f64::INFINITY, f64::min);
+            let c_min = (h + offset).max(1e-9);
+            let h_new = (h + dh).max(0.2 * c_min - offset).min(5.0 * c_min - offset);
             for j in 0..n {
                 let f = applied - self.loads[j].w_hydro - self.loads[j].w_asperity;
                 self.load[j] = f + self.k[j] * (h_new - h) + self.k[j] * self.u[j];
             }
-            self.modal
-                .step_into(
-                    &self.state,
-                    dt,
-                    &self.load,
-                    &self.k,
-                    &self.zeros,
-                    &mut self.ws,
-                    &mut self.next,
-                )
-                .map_err(|e| SolveError::Ring(e.to_string()))?;
-            self.modal
-                .radial_displacement_into(&self.next, &mut self.u_new)
-                .map_err(|e| SolveError::Ring(e.to_string()))?;
+            if self.rigid {
+                self.u_new.iter_mut().for_each(|v| *v = 0.0);
+            } else {
+                self.modal
+                    .step_into(
+                        &self.state,
+                        dt,
+                        &self.load,
+                        &self.k,
+                        &self.zeros,
+                        &mut self.ws,
+                        &mut self.next,
+                    )
+                    .map_err(|e| SolveError::Ring(e.to_string()))?;
+                self.modal
+                    .radial_displacement_into(&self.next, &mut self.u_new)
+                    .map_err(|e| SolveError::Ring(e.to_string()))?;
+            }
             // Convergence of the deflection Δ = −(u − ū): the mean ū is
             // carried by h_m and does not reach the film.
             let ubar_new = self.mean(&self.u_new);
@@ -287,7 +349,10 @@ impl FlexibleRing {
                 .fold(0.0, f64::max);
             let du_rel = du / dmax.max(0.01 * h);
             let dl_rel = ((total - prev_total) / total).abs();
-            let balanced = r.abs() <= self.tol * scale;
+            // The joint iteration converges linearly; the global balance is
+            // held to a tenth of the coupling tolerance (or the preset's
+            // balance tolerance, if looser).
+            let balanced = r.abs() <= self.tol.max(0.1 * COUPLING_TOL) * scale;
             last_reason = format!(
                 "after {it} iterations: balance residual {:.2e} of the load, load change {:.2e}, deflection change {:.2e}",
                 r.abs() / scale,
@@ -299,8 +364,21 @@ impl FlexibleRing {
                 break;
             }
             prev_total = total;
-            h = h_new;
-            self.u.copy_from_slice(&self.u_new);
+            // Under-relax when the update would close any station's film by
+            // more than 5× in one iteration (a violent first step, say).
+            let ubar_cur = ubar;
+            let mut alpha: f64 = damp;
+            for j in 0..n {
+                let c_now = h - (self.u[j] - ubar_cur) + self.bore_gap[j];
+                let c_next = h_new - (self.u_new[j] - ubar_new) + self.bore_gap[j];
+                if c_next < 0.2 * c_now {
+                    alpha = alpha.min(0.8 * c_now / (c_now - c_next));
+                }
+            }
+            h += alpha * (h_new - h);
+            for j in 0..n {
+                self.u[j] += alpha * (self.u_new[j] - self.u[j]);
+            }
         }
         if !converged {
             return Err(SolveError::Coupling {
@@ -309,7 +387,9 @@ impl FlexibleRing {
             });
         }
         // Accept: the loads were evaluated at (h, u); the ring state from them.
-        std::mem::swap(&mut self.state, &mut self.next);
+        if !self.rigid {
+            std::mem::swap(&mut self.state, &mut self.next);
+        }
         self.history.push(h);
         let ubar = self.mean(&self.u);
         let mut sums = StationLoads::default();
@@ -341,7 +421,11 @@ impl FlexibleRing {
         frame.p_max_film_pa = sums.film.p_max_pa;
         frame.balance_iterations = iterations;
         frame.coupling_iterations = iterations;
-        frame.ring_strain_energy_j = self.modal.strain_energy_j(&self.state).unwrap_or(f64::NAN);
+        frame.ring_strain_energy_j = if self.rigid {
+            f64::NAN
+        } else {
+            self.modal.strain_energy_j(&self.state).unwrap_or(f64::NAN)
+        };
         frame.deflection_at_hmin_m = self.delta[j_min];
         frame.deflection_max_m = self.delta.iter().map(|v| v.abs()).fold(0.0, f64::max);
         Ok(())
@@ -362,7 +446,11 @@ fn solve_stations(
             .zip(states.par_iter())
             .zip(out.par_iter_mut())
             .try_for_each(|((c, s), o)| {
-                *o = c.loads(s)?;
+                *o = c.loads(s).inspect_err(|e| {
+                    if std::env::var("RINGLAB_DEBUG").is_ok() {
+                        eprintln!("station failed: {e}: {s:?}");
+                    }
+                })?;
                 Ok(())
             })
     }

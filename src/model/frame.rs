@@ -60,6 +60,24 @@ pub struct Frame {
     pub deflection_max_m: f64,
     /// Film–ring coupling iterations, flexible models.
     pub coupling_iterations: u32,
+    /// Top-land pressure P1 (Pa), blow-by model.
+    pub p_topland_pa: f64,
+    /// Groove pressure behind the ring P2 (Pa), blow-by model.
+    pub p_behind_ring_pa: f64,
+    /// Second-land pressure P3 (Pa), blow-by model.
+    pub p_second_land_pa: f64,
+    /// Mass flows (kg/s), signed from the first-named end: chamber→top land,
+    /// top land→groove (upper flank), groove→second land (lower flank), top
+    /// land→second land (end gap), second land→crankcase (second ring gap).
+    pub mdot_kg_s: [f64; 5],
+    /// Gas power loss Σ|ṁ| W_d (W).
+    pub power_gas_w: f64,
+    /// Mass into the crankcase this step (kg).
+    pub blowby_step_kg: f64,
+    /// Ring seat: +1 on the lower flank, −1 on the upper flank.
+    pub ring_seat: f64,
+    /// Net axial force on the ring towards the crankcase (N).
+    pub axial_force_n: f64,
 }
 
 impl Frame {
@@ -95,6 +113,14 @@ impl Frame {
             deflection_at_hmin_m: nan,
             deflection_max_m: nan,
             coupling_iterations: 0,
+            p_topland_pa: nan,
+            p_behind_ring_pa: nan,
+            p_second_land_pa: nan,
+            mdot_kg_s: [nan; 5],
+            power_gas_w: nan,
+            blowby_step_kg: nan,
+            ring_seat: nan,
+            axial_force_n: nan,
         }
     }
 }

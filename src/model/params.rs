@@ -146,6 +146,9 @@ pub struct Params {
     pub liner_youngs_modulus_pa: f64,
     /// Liner Poisson's ratio ν1 (−).
     pub liner_poisson: f64,
+    /// Bore out-of-roundness: Fourier terms of the bore radius deviation
+    /// r_b(θ) = Σ a_n cos(n θ − φ_n), as (order n, a_n in m, φ_n in rad).
+    pub bore_fourier: Vec<(u32, f64, f64)>,
     /// Lubricant rheology at its reference state.
     pub lubricant: Lubricant,
     /// Piezo-viscous, compressible film (false: isoviscous, incompressible).
@@ -174,6 +177,8 @@ pub struct Params {
     pub numerics: NumericsParams,
     /// Which model runs.
     pub model: ModelKind,
+    /// Crevice network geometry (model iii).
+    pub gas: crate::physics::gas::GasGeometry,
 }
 
 impl Params {
@@ -196,6 +201,19 @@ impl Params {
     /// Bore circumference πB (m): whole-ring values are per-length values × this.
     pub fn circumference_m(&self) -> f64 {
         std::f64::consts::PI * self.engine.bore_m
+    }
+
+    /// Bore radius deviation r_b(θ) (m) at ring angle θ (rad).
+    pub fn bore_deviation_m(&self, theta_rad: f64) -> f64 {
+        self.bore_fourier
+            .iter()
+            .map(|&(n, a, phase)| a * (n as f64 * theta_rad - phase).cos())
+            .sum()
+    }
+
+    /// Whether the bore is out of round.
+    pub fn bore_out_of_round(&self) -> bool {
+        self.bore_fourier.iter().any(|&(_, a, _)| a != 0.0)
     }
 
     /// Crank steps per 720° cycle.

@@ -27,6 +27,10 @@ use crate::physics::conjunction::{Conjunction, StationLoads, StationState};
 /// tolerance.
 pub const RHEOLOGY_SETTLED: f64 = 1e-8;
 
+/// Residual reported for a trial clearance at which the film pressure has
+/// no finite solution (N/m): larger than any load the ring can apply.
+pub const UNBOUNDED_RESIDUAL: f64 = 1e30;
+
 /// Initial guess of the clearance before any history exists (m).
 pub const INITIAL_CLEARANCE_M: f64 = 2e-6;
 
@@ -151,6 +155,9 @@ impl RigidRing {
                             Ok((r, dr))
                         }
                     }
+                    // No finite film at this trial clearance: the load it
+                    // would carry is unbounded, so the clearance must grow.
+                    Err(e) if e.is_unbounded_pressure() => Ok((-UNBOUNDED_RESIDUAL, 0.0)),
                     Err(e) => {
                         last_err = Some(e.clone());
                         Err(e.to_string())
@@ -166,9 +173,9 @@ impl RigidRing {
             }
         }
         let root = outcome.map_err(|f| match (f, last_err.take()) {
-            (RootFailure::Evaluation(_), Some(source)) => SolveError::Film {
+            (RootFailure::Evaluation(_), Some(cause)) => SolveError::Film {
                 crank_deg: ctx.crank_deg,
-                source,
+                cause,
             },
             (f, _) => SolveError::Balance {
                 crank_deg: ctx.crank_deg,

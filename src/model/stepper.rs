@@ -16,6 +16,7 @@ use super::rigid::{Boundary, RigidRing};
 use super::step_context::StepContext;
 use super::summary::{summarize, Summary, SummaryContext};
 use crate::physics::cylinder_pressure::Cylinder;
+use crate::physics::gas::{GasNetwork, GasState, RingSeat};
 use crate::physics::kinematics::Kinematics;
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -79,8 +80,41 @@ enum RingState {
     Flexible(Box<FlexibleRing>),
 }
 
+/// The blow-by network's state between steps (model iii).
+struct GasRun {
+    net: GasNetwork,
+    state: GasState,
+    /// Total friction on the ring at the last step (N, towards the crankcase).
+    last_friction_n: f64,
+    /// Ring flank area π B d (m²) the gas pressures act on axially.
+    flank_area_m2: f64,
+    /// Ring mass (kg).
+    ring_mass_kg: f64,
+}
+
+impl GasRun {
+    /// The seat the ring takes: the net axial force towards the crankcase,
+    /// (P1 − P3) π B d + f_t − m a_piston, from the pressures and friction of
+    /// the last step (explicit by one step), pushes it onto the lower flank
+    /// when positive, else onto the upper flank.
+    fn seat(&self, piston_acceleration_m_s2: f64) -> (RingSeat, f64) {
+        let [p1, _, p3] = self.state.pressure_pa;
+        let f = (p1 - p3) * self.flank_area_m2 + self.last_friction_n
+            - self.ring_mass_kg * piston_acceleration_m_s2;
+        (
+            if f >= 0.0 {
+                RingSeat::Lower
+            } else {
+                RingSeat::Upper
+            },
+            f,
+        )
+    }
+}
+
 /// The resumable engine-cycle solver.
 pub struct CycleStepper {
+    gas: Option<GasRun>,
     params: Params,
     kin: Kinematics,
     cylinder: Cylinder,
@@ -105,12 +139,41 @@ impl CycleStepper {
         let steps_per_cycle = params.steps_per_cycle();
         let dt_s = params.numerics.crank_step_deg.to_radians() / kin.omega_rad_s;
         let ring = match params.model {
-            ModelKind::Rigid => RingState::Rigid(Box::new(RigidRing::new(&params))),
+            // A rigid ring in a round bore sees the same film all round: one station.
+            ModelKind::Rigid if !params.bore_out_of_round() => {
+                RingState::Rigid(Box::new(RigidRing::new(&params)))
+            }
+            ModelKind::Rigid => RingState::Flexible(Box::new(FlexibleRing::new(&params, true)?)),
             ModelKind::Flexible | ModelKind::Blowby => {
-                RingState::Flexible(Box::new(FlexibleRing::new(&params)?))
+                RingState::Flexible(Box::new(FlexibleRing::new(&params, false)?))
             }
         };
+        let gas = if params.model == ModelKind::Blowby {
+            let gas_err = |e: crate::physics::gas::GasError| SolveError::Gas {
+                crank_deg: -360.0,
+                reason: e.to_string(),
+            };
+            let net = GasNetwork::new(params.gas.clone()).map_err(gas_err)?;
+            let state = net
+                .initial_state(
+                    params.chamber_pressure.at(-360.0),
+                    params.crankcase_pressure_pa,
+                )
+                .map_err(gas_err)?;
+            Some(GasRun {
+                net,
+                state,
+                last_friction_n: 0.0,
+                flank_area_m2: std::f64::consts::PI
+                    * params.engine.bore_m
+                    * params.ring.radial_thickness_m,
+                ring_mass_kg: params.ring.mass_per_length_kg_m() * params.circumference_m(),
+            })
+        } else {
+            None
+        };
         Ok(Self {
+            gas,
             cylinder: params.engine.cylinder(),
             kin,
             ring,
@@ -226,11 +289,42 @@ impl CycleStepper {
         frame.p_chamber_pa = ctx.p_chamber_pa;
         frame.liner_temp_k = temp_k;
         let want_fields = self.wants_fields(crank_deg);
-        let bc = Boundary {
+        let mut bc = Boundary {
             p_top_pa: ctx.p_chamber_pa,
             p_bot_pa: ctx.p_crankcase_pa,
             p_back_pa: ctx.p_chamber_pa,
         };
+        if let Some(g) = &mut self.gas {
+            let (seat, axial) = g.seat(ctx.piston_acceleration_m_s2);
+            let out = g
+                .net
+                .step(
+                    &g.state,
+                    ctx.dt_s,
+                    ctx.p_chamber_pa,
+                    ctx.p_crankcase_pa,
+                    seat,
+                )
+                .map_err(|e| SolveError::Gas {
+                    crank_deg,
+                    reason: e.to_string(),
+                })?;
+            g.state = out.state.clone();
+            let [p1, p2, p3] = g.state.pressure_pa;
+            bc = Boundary {
+                p_top_pa: p1,
+                p_bot_pa: p3,
+                p_back_pa: p2,
+            };
+            frame.p_topland_pa = p1;
+            frame.p_behind_ring_pa = p2;
+            frame.p_second_land_pa = p3;
+            frame.mdot_kg_s = out.mass_flow_kg_s;
+            frame.power_gas_w = out.power_gas_w;
+            frame.blowby_step_kg = out.mass_to_crankcase_kg;
+            frame.ring_seat = if seat == RingSeat::Lower { 1.0 } else { -1.0 };
+            frame.axial_force_n = axial;
+        }
         frame.p_top_pa = bc.p_top_pa;
         frame.p_bottom_pa = bc.p_bot_pa;
         frame.p_back_pa = bc.p_back_pa;
@@ -254,6 +348,9 @@ impl CycleStepper {
             }
         };
         frame.friction_total_n = frame.friction_viscous_n + frame.friction_boundary_n;
+        if let Some(g) = &mut self.gas {
+            g.last_friction_n = frame.friction_total_n;
+        }
         frame.power_friction_w = (frame.friction_total_n * u).abs();
         frame.power_viscous_w = (frame.friction_viscous_n * u).abs();
         frame.power_boundary_w = (frame.friction_boundary_n * u).abs();
@@ -294,6 +391,7 @@ impl CycleStepper {
                 periodicity_residual: residual,
                 periodic,
                 steps: self.total_steps,
+                gas_constant_j_kg_k: self.params.gas.r_gas_j_per_kg_k,
             };
             let summary = summarize(&frames, &ctx);
             let (nodes_x_m, stations) = match &self.ring {

@@ -66,6 +66,16 @@ pub struct Summary {
     pub mean_coupling_iterations: f64,
     /// Largest film–ring coupling iterations (0 for rigid).
     pub max_coupling_iterations: u32,
+    /// Cycle-mean gas power loss (W), blow-by model (NaN otherwise).
+    pub mean_power_gas_W: f64,
+    /// Mean gas power / mean friction power (−).
+    pub gas_to_friction_ratio: f64,
+    /// Gas mass into the crankcase per cycle (kg).
+    pub blowby_kg_per_cycle: f64,
+    /// Blow-by volume flow at 101 325 Pa and 293.15 K (L/min).
+    pub blowby_l_min: f64,
+    /// Share of the cycle the ring sits on its lower flank (−).
+    pub fraction_lower_flank: f64,
     /// Wall time of the run (s), filled in by the caller that measured it.
     pub wall_time_s: f64,
 }
@@ -108,6 +118,8 @@ pub struct SummaryContext<'a> {
     pub periodic: bool,
     /// Steps computed in all.
     pub steps: usize,
+    /// Gas constant of the blow-by gas (J/(kg·K)), for the L/min conversion.
+    pub gas_constant_j_kg_k: f64,
 }
 
 /// Computes the summary of one complete cycle.
@@ -130,7 +142,25 @@ pub fn summarize(frames: &[Frame], ctx: &SummaryContext<'_>) -> Summary {
     let mixed =
         frames.iter().filter(|f| f.lambda_min < 3.0).count() as f64 / frames.len().max(1) as f64;
     let n = frames.len().max(1) as f64;
+    let p_gas = mean(frames, |f| f.power_gas_w);
+    let blowby: f64 = frames.iter().map(|f| f.blowby_step_kg).sum();
+    // L/min at 101 325 Pa, 293.15 K; a four-stroke runs rpm/2 cycles a minute.
+    let rho_std = 101_325.0 / (ctx.gas_constant_j_kg_k * 293.15);
+    let blowby_l_min = blowby / rho_std * 1e3 * ctx.speed_rpm / 2.0;
     Summary {
+        mean_power_gas_W: p_gas,
+        gas_to_friction_ratio: p_gas / p_f,
+        blowby_kg_per_cycle: blowby,
+        blowby_l_min,
+        fraction_lower_flank: mean(frames, |f| {
+            if f.ring_seat > 0.0 {
+                1.0
+            } else if f.ring_seat < 0.0 {
+                0.0
+            } else {
+                f64::NAN
+            }
+        }),
         model: ctx.model.to_string(),
         speed_rpm: ctx.speed_rpm,
         mean_power_friction_W: p_f,

@@ -72,6 +72,20 @@ pub const COLUMNS: &[Column] = &[
         false,
         |f| f.coupling_iterations as f64
     ),
+    col!("p_topland_bar", false, true, |f| f.p_topland_pa / 1e5),
+    col!("p_behind_ring_bar", false, true, |f| f.p_behind_ring_pa
+        / 1e5),
+    col!("p_second_land_bar", false, true, |f| f.p_second_land_pa
+        / 1e5),
+    col!("mdot_topland_kg_s", false, true, |f| f.mdot_kg_s[0]),
+    col!("mdot_upper_flank_kg_s", false, true, |f| f.mdot_kg_s[1]),
+    col!("mdot_lower_flank_kg_s", false, true, |f| f.mdot_kg_s[2]),
+    col!("mdot_ring_gap_kg_s", false, true, |f| f.mdot_kg_s[3]),
+    col!("mdot_second_ring_gap_kg_s", false, true, |f| f.mdot_kg_s[4]),
+    col!("power_gas_W", false, true, |f| f.power_gas_w),
+    col!("blowby_step_kg", false, true, |f| f.blowby_step_kg),
+    col!("ring_seat", false, true, |f| f.ring_seat),
+    col!("axial_force_N", false, true, |f| f.axial_force_n),
 ];
 
 /// The columns a model writes.

@@ -74,6 +74,17 @@ pub enum FilmError {
     NonFinite,
 }
 
+impl FilmError {
+    /// Whether the failure means the film cannot carry the imposed squeeze
+    /// at this clearance: the piezo-viscous pressure has no finite solution
+    /// (it grows faster than the load it creates — the rigid-surface
+    /// piezo-viscous limit, where only elastic deformation, neglected here,
+    /// would help). A force balance then needs a larger clearance.
+    pub fn is_unbounded_pressure(&self) -> bool {
+        matches!(self, Self::NonFinite | Self::RheologyNotConverged { .. })
+    }
+}
+
 /// The data of one film solve at one station.
 #[derive(Debug, Clone, Copy)]
 pub struct FilmProblem<'a> {
@@ -163,6 +174,10 @@ const MAX_ACTIVE_SET_STEPS: usize = 200;
 const MAX_RHEOLOGY_ITERATIONS: usize = 100;
 /// Convergence of the rheology fixed point (relative to the pressure scale).
 const RHEOLOGY_TOL: f64 = 1e-9;
+/// Looser acceptance after the iteration budget is half spent: slowly
+/// contracting Picard steps at GPa pressures, whose remaining change is far
+/// below any load tolerance.
+const RHEOLOGY_TOL_LATE: f64 = 1e-7;
 
 impl ReynoldsSolver {
     /// A solver on `n ≥ 3` equally spaced nodes across a face of width `b_m`.
@@ -293,6 +308,28 @@ impl ReynoldsSolver {
 
     /// Solves the film problem; the pressure field stays in the solver.
     pub fn solve(&mut self, prob: &FilmProblem<'_>) -> Result<FilmSummary, FilmError> {
+        let warm = self.have_pressure || self.active.iter().any(|&a| a);
+        match self.solve_from_current(prob) {
+            Ok(s) => Ok(s),
+            Err(FilmError::NonPositiveFilm { node, h_m }) => {
+                Err(FilmError::NonPositiveFilm { node, h_m })
+            }
+            Err(_) if warm => {
+                // A warm start far from the answer (a pressure field from a
+                // much more heavily loaded film) can send the piezo-viscous
+                // Newton iteration astray: start again cold, to convergence.
+                self.reset();
+                let cold = FilmProblem {
+                    rheology_iterations: 0,
+                    ..*prob
+                };
+                self.solve_from_current(&cold)
+            }
+            Err(e) => Err(e),
+        }
+    }
+
+    fn solve_from_current(&mut self, prob: &FilmProblem<'_>) -> Result<FilmSummary, FilmError> {
         let n = self.n;
         for (node, &h) in prob.h_m.iter().enumerate().take(n) {
             if !(h > 0.0 && h.is_finite()) {
@@ -310,7 +347,7 @@ impl ReynoldsSolver {
         }
         let mut summary = FilmSummary::default();
         let mut last_change = f64::INFINITY;
-        let max_iter = match (prob.piezo, prob.rheology_iterations) {
+        let mut max_iter = match (prob.piezo, prob.rheology_iterations) {
             (false, _) => 1,
             (true, 0) => MAX_RHEOLOGY_ITERATIONS,
             (true, k) => k,
@@ -319,7 +356,9 @@ impl ReynoldsSolver {
         let mut converged = false;
         let mut newton = prob.piezo;
         let mut growing = 0;
-        for it in 0..max_iter {
+        let mut it = 0;
+        while it < max_iter {
+            it += 1;
             self.update_rheology(prob);
             self.assemble(prob, newton);
             if prob.piezo {
@@ -332,11 +371,13 @@ impl ReynoldsSolver {
                     // continue with Picard steps from the last pressure.
                     newton = false;
                     self.p.copy_from_slice(&self.p_old);
+                    // The failed step does not count against the budget.
+                    max_iter += 1;
                     continue;
                 }
                 Err(e) => return Err(e),
             }
-            summary.rheology_iterations = it + 1;
+            summary.rheology_iterations = it;
             if prob.piezo {
                 let pmax = self.p.iter().fold(scale, |a, &b| a.max(b.abs()));
                 let change = self
@@ -352,7 +393,12 @@ impl ReynoldsSolver {
                     }
                 }
                 last_change = change;
-                if change < RHEOLOGY_TOL || (lagged && it + 1 == max_iter) {
+                let tol = if it > MAX_RHEOLOGY_ITERATIONS / 2 {
+                    RHEOLOGY_TOL_LATE
+                } else {
+                    RHEOLOGY_TOL
+                };
+                if change < tol || (lagged && it == max_iter) {
                     converged = true;
                     break;
                 }

@@ -20,6 +20,7 @@ pub struct PresetFile {
     pub pressure: PressureSection,
     pub numerics: NumericsSection,
     pub model: ModelSection,
+    pub gas: GasSection,
 }
 
 /// `[engine]`.
@@ -98,6 +99,13 @@ impl Default for RingSection {
 pub struct LinerSection {
     pub youngs_modulus_gpa: f64,
     pub poisson: f64,
+    /// Bore out-of-roundness: Fourier orders n of the bore radius
+    /// deviation Σ a_n cos(n θ − φ_n), θ from the ring gap.
+    pub out_of_round_orders: Vec<i64>,
+    /// Their amplitudes a_n (µm, radius).
+    pub out_of_round_amplitudes_um: Vec<f64>,
+    /// Their phases φ_n (deg).
+    pub out_of_round_phases_deg: Vec<f64>,
 }
 
 impl Default for LinerSection {
@@ -105,6 +113,9 @@ impl Default for LinerSection {
         Self {
             youngs_modulus_gpa: 203.0,
             poisson: 0.3,
+            out_of_round_orders: vec![],
+            out_of_round_amplitudes_um: vec![],
+            out_of_round_phases_deg: vec![],
         }
     }
 }
@@ -273,6 +284,57 @@ impl Default for ModelSection {
     fn default() -> Self {
         Self {
             kind: "rigid".into(),
+        }
+    }
+}
+
+/// `[gas]`: the crevice network of the blow-by model (iii). Bore, ring
+/// face width, radial thickness and closed gap come from `[engine]` and
+/// `[ring]`; the flank path lengths follow from the ring's radial thickness
+/// less the land clearance.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct GasSection {
+    pub top_land_height_mm: f64,
+    pub top_land_clearance_mm: f64,
+    /// Axial side clearance of the ring in its groove (µm).
+    pub side_clearance_um: f64,
+    /// Residual height of a flank the ring sits on (roughness) (µm).
+    pub flank_residual_um: f64,
+    pub groove_back_clearance_mm: f64,
+    pub second_land_height_mm: f64,
+    pub second_land_clearance_mm: f64,
+    /// Radial depth of the top ring's end-gap orifice (mm).
+    pub ring_gap_depth_mm: f64,
+    pub second_ring_gap_mm: f64,
+    pub second_ring_gap_depth_mm: f64,
+    pub top_land_temp_c: f64,
+    pub groove_temp_c: f64,
+    pub second_land_temp_c: f64,
+    pub crankcase_temp_c: f64,
+    pub gamma: f64,
+    pub gas_constant_j_kg_k: f64,
+}
+
+impl Default for GasSection {
+    fn default() -> Self {
+        Self {
+            top_land_height_mm: 4.5,
+            top_land_clearance_mm: 0.40,
+            side_clearance_um: 40.0,
+            flank_residual_um: 1.0,
+            groove_back_clearance_mm: 0.5,
+            second_land_height_mm: 4.0,
+            second_land_clearance_mm: 0.30,
+            ring_gap_depth_mm: 0.40,
+            second_ring_gap_mm: 0.30,
+            second_ring_gap_depth_mm: 0.30,
+            top_land_temp_c: 226.85,
+            groove_temp_c: 206.85,
+            second_land_temp_c: 176.85,
+            crankcase_temp_c: 96.85,
+            gamma: 1.4,
+            gas_constant_j_kg_k: 287.05,
         }
     }
 }

@@ -390,6 +390,49 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
         "GPa",
     )? * 1e9;
     let nu1 = c.range("liner.poisson", f.liner.poisson, 0.0, 0.499, false, "")?;
+    let li = &f.liner;
+    let n_terms = li.out_of_round_orders.len();
+    if li.out_of_round_amplitudes_um.len() != n_terms {
+        return Err(c.fail(
+            "liner.out_of_round_amplitudes_um",
+            format!("{} values", li.out_of_round_amplitudes_um.len()),
+            format!("one amplitude per entry of liner.out_of_round_orders ({n_terms})"),
+        ));
+    }
+    if !(li.out_of_round_phases_deg.is_empty() || li.out_of_round_phases_deg.len() == n_terms) {
+        return Err(c.fail(
+            "liner.out_of_round_phases_deg",
+            format!("{} values", li.out_of_round_phases_deg.len()),
+            format!("none, or one phase per entry of liner.out_of_round_orders ({n_terms})"),
+        ));
+    }
+    let mut bore_fourier = Vec::with_capacity(n_terms);
+    for i in 0..n_terms {
+        let n = c.int_range(
+            "liner.out_of_round_orders",
+            li.out_of_round_orders[i],
+            2,
+            12,
+        )?;
+        let a = c.range(
+            "liner.out_of_round_amplitudes_um",
+            li.out_of_round_amplitudes_um[i],
+            -100.0,
+            100.0,
+            false,
+            "µm",
+        )?;
+        let ph = li.out_of_round_phases_deg.get(i).copied().unwrap_or(0.0);
+        let ph = c.range(
+            "liner.out_of_round_phases_deg",
+            ph,
+            -360.0,
+            360.0,
+            false,
+            "deg",
+        )?;
+        bore_fourier.push((n as u32, a * 1e-6, ph.to_radians()));
+    }
 
     let l = &f.lubricant;
     let eta0 = c.range(
@@ -667,6 +710,141 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
             "",
         )?,
     };
+    let g = &f.gas;
+    let tlc = c.range(
+        "gas.top_land_clearance_mm",
+        g.top_land_clearance_mm,
+        0.0,
+        0.9 * d_mm,
+        true,
+        "mm (less than the ring's radial thickness)",
+    )?;
+    let slc = c.range(
+        "gas.second_land_clearance_mm",
+        g.second_land_clearance_mm,
+        0.0,
+        0.9 * d_mm,
+        true,
+        "mm (less than the ring's radial thickness)",
+    )?;
+    let gas = crate::physics::gas::GasGeometry {
+        bore_m: engine.bore_m,
+        ring_face_width_m: b_m,
+        ring_radial_thickness_m: d_m,
+        top_land_height_m: c.range(
+            "gas.top_land_height_mm",
+            g.top_land_height_mm,
+            0.0,
+            50.0,
+            true,
+            "mm",
+        )? * 1e-3,
+        top_land_clearance_m: tlc * 1e-3,
+        side_clearance_m: c.range(
+            "gas.side_clearance_um",
+            g.side_clearance_um,
+            0.0,
+            500.0,
+            true,
+            "µm",
+        )? * 1e-6,
+        flank_residual_height_m: c.range(
+            "gas.flank_residual_um",
+            g.flank_residual_um,
+            0.0,
+            0.5 * g.side_clearance_um.max(0.0),
+            true,
+            "µm (below half the side clearance)",
+        )? * 1e-6,
+        upper_flank_length_m: (d_mm - tlc) * 1e-3,
+        lower_flank_length_m: (d_mm - slc) * 1e-3,
+        groove_back_clearance_m: c.range(
+            "gas.groove_back_clearance_mm",
+            g.groove_back_clearance_mm,
+            0.0,
+            10.0,
+            true,
+            "mm",
+        )? * 1e-3,
+        second_land_height_m: c.range(
+            "gas.second_land_height_mm",
+            g.second_land_height_mm,
+            0.0,
+            50.0,
+            true,
+            "mm",
+        )? * 1e-3,
+        second_land_clearance_m: slc * 1e-3,
+        ring_gap_closed_m: closed_mm.max(1e-6) * 1e-3,
+        ring_gap_depth_m: c.range(
+            "gas.ring_gap_depth_mm",
+            g.ring_gap_depth_mm,
+            0.0,
+            d_mm,
+            true,
+            "mm (up to the ring's radial thickness)",
+        )? * 1e-3,
+        second_ring_gap_m: c.range(
+            "gas.second_ring_gap_mm",
+            g.second_ring_gap_mm,
+            0.0,
+            10.0,
+            true,
+            "mm",
+        )? * 1e-3,
+        second_ring_gap_depth_m: c.range(
+            "gas.second_ring_gap_depth_mm",
+            g.second_ring_gap_depth_mm,
+            0.0,
+            10.0,
+            true,
+            "mm",
+        )? * 1e-3,
+        top_land_temperature_k: c.range(
+            "gas.top_land_temp_c",
+            g.top_land_temp_c,
+            -50.0,
+            1000.0,
+            false,
+            "°C",
+        )? + C_TO_K,
+        groove_temperature_k: c.range(
+            "gas.groove_temp_c",
+            g.groove_temp_c,
+            -50.0,
+            1000.0,
+            false,
+            "°C",
+        )? + C_TO_K,
+        second_land_temperature_k: c.range(
+            "gas.second_land_temp_c",
+            g.second_land_temp_c,
+            -50.0,
+            1000.0,
+            false,
+            "°C",
+        )? + C_TO_K,
+        crankcase_temperature_k: c.range(
+            "gas.crankcase_temp_c",
+            g.crankcase_temp_c,
+            -50.0,
+            500.0,
+            false,
+            "°C",
+        )? + C_TO_K,
+        gamma: c.range("gas.gamma", g.gamma, 1.0, 1.67, true, "")?,
+        r_gas_j_per_kg_k: c.range(
+            "gas.gas_constant_j_kg_k",
+            g.gas_constant_j_kg_k,
+            50.0,
+            5000.0,
+            false,
+            "J/(kg·K)",
+        )?,
+        viscosity: crate::physics::gas::Sutherland::AIR,
+    };
+    gas.validate()
+        .map_err(|e| c.fail("gas", "(geometry)", e.to_string()))?;
     let model_name = c.choice(
         "model.kind",
         &f.model.kind,
@@ -679,6 +857,7 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
         ring,
         liner_youngs_modulus_pa: e1,
         liner_poisson: nu1,
+        bore_fourier,
         lubricant,
         piezo_viscous: l.piezo_viscous,
         cavitation_pressure_pa: p_cav,
@@ -700,6 +879,7 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
         crankcase_pressure_pa: p_cc,
         numerics,
         model,
+        gas,
     })
 }
 
