@@ -10,6 +10,7 @@
 // of the stencils in the numerical kernels.
 #![allow(clippy::needless_range_loop)]
 
+pub mod figures;
 pub mod model;
 pub mod output;
 pub mod physics;

@@ -142,3 +142,76 @@ fn modes_prints_and_writes_frequencies() {
         .unwrap();
     assert!(f > 100.0 && f < 300.0, "{f}");
 }
+
+#[test]
+fn figures_of_a_run_and_a_sweep() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let run = tmp.path().join("run");
+    let (ok, _, err) = ringlab(&[
+        "run",
+        PRESET,
+        "--out",
+        &run.to_string_lossy(),
+        "-q",
+        "--set",
+        "numerics.crank_step_deg=4",
+    ]);
+    assert!(ok, "{err}");
+    let figs = tmp.path().join("figs");
+    let (ok, stdout, err) = ringlab(&[
+        "figures",
+        &run.to_string_lossy(),
+        "--out",
+        &figs.to_string_lossy(),
+        "--scale",
+        "1",
+    ]);
+    assert!(ok, "{err}");
+    println!("{stdout}");
+    for name in [
+        "cycle_film",
+        "cycle_friction",
+        "cycle_power",
+        "cycle_pressures",
+    ] {
+        let svg = std::fs::read_to_string(figs.join(format!("{name}.svg"))).expect("svg");
+        assert!(
+            svg.starts_with("<svg") && svg.contains("crank angle (deg"),
+            "{name}.svg"
+        );
+        let png = std::fs::read(figs.join(format!("{name}.png"))).expect("png");
+        assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "{name}.png signature");
+        // 900 × 540 at scale 1: width and height in the IHDR chunk.
+        assert_eq!(
+            u32::from_be_bytes([png[16], png[17], png[18], png[19]]),
+            900
+        );
+        assert_eq!(
+            u32::from_be_bytes([png[20], png[21], png[22], png[23]]),
+            540
+        );
+    }
+    let sweep = tmp.path().join("sweep");
+    let (ok, _, err) = ringlab(&[
+        "sweep",
+        PRESET,
+        "--vary",
+        "engine.speed_rpm=1500,3000",
+        "--set",
+        "numerics.crank_step_deg=4",
+        "--out",
+        &sweep.to_string_lossy(),
+    ]);
+    assert!(ok, "{err}");
+    let (ok, _, err) = ringlab(&[
+        "figures",
+        &sweep.join("sweep.csv").to_string_lossy(),
+        "--out",
+        &figs.to_string_lossy(),
+        "--scale",
+        "1",
+    ]);
+    assert!(ok, "{err}");
+    let svg = std::fs::read_to_string(figs.join("losses.svg")).expect("losses.svg");
+    assert!(svg.contains("mean power loss (W)") && svg.matches("<rect").count() >= 4);
+}

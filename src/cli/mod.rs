@@ -2,6 +2,7 @@
 //! subcommand validates everything before it writes anything.
 
 mod bench;
+mod figures;
 mod modes;
 mod run;
 mod sweep;
@@ -24,6 +25,8 @@ enum Command {
     Run(run::RunArgs),
     /// Runs a set of cases varying preset keys; one summary row per case.
     Sweep(sweep::SweepArgs),
+    /// SVG and PNG figures of a run directory, a sweep table or a preset.
+    Figures(figures::FiguresArgs),
     /// The installed ring's in-plane natural frequencies and mode shapes.
     Modes(modes::ModesArgs),
     /// Times the solver: one Reynolds solve and whole cycles.
@@ -58,9 +61,10 @@ where
         Some(Command::Run(a)) => run::run(&a),
         Some(Command::Sweep(a)) => sweep::sweep(&a),
         Some(Command::Modes(a)) => modes::modes(&a),
+        Some(Command::Figures(a)) => figures::figures(&a),
         Some(Command::Bench(a)) => bench::bench(&a),
         None => {
-            println!("ringlab: give a command (run, sweep, modes, bench); see `ringlab --help`.");
+            println!("ringlab: give a command (run, sweep, modes, figures, bench); see `ringlab --help`.");
             println!("Example: ringlab run presets/crf450r_motored.toml");
             Ok(())
         }

@@ -155,6 +155,8 @@ pub fn sweep(a: &SweepArgs) -> anyhow::Result<()> {
             "boundary_%",
             "min_h_um",
             "|f|_-45_45_N",
+            "P_gas_W",
+            "gas/fric",
             "cycles",
         ]
         .iter()

@@ -251,14 +251,6 @@ impl FlexibleRing {
                     rheology_iterations: if it <= 8 { 1 } else { 0 },
                 });
             }
-            if std::env::var("RINGLAB_DEBUG").is_ok() {
-                let cs: Vec<String> = self
-                    .states
-                    .iter()
-                    .map(|s| format!("{:.3e}/{:.2e}", s.clearance_m, s.squeeze_m_s))
-                    .collect();
-                eprintln!("it {it} h {h:.4e}: {}", cs.join(" "));
-            }
             match solve_stations(&mut self.stations, &self.states, &mut self.loads) {
                 Ok(()) => {}
                 Err(e) if e.is_unbounded_pressure() => {
@@ -446,11 +438,7 @@ fn solve_stations(
             .zip(states.par_iter())
             .zip(out.par_iter_mut())
             .try_for_each(|((c, s), o)| {
-                *o = c.loads(s).inspect_err(|e| {
-                    if std::env::var("RINGLAB_DEBUG").is_ok() {
-                        eprintln!("station failed: {e}: {s:?}");
-                    }
-                })?;
+                *o = c.loads(s)?;
                 Ok(())
             })
     }

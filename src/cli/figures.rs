@@ -1,0 +1,316 @@
+//! `ringlab figures`: SVG and PNG figures of a run directory (cycle plots)
+//! or of a sweep table (the loss bar chart of seed Fig. 8).
+
+use super::run::write_outputs;
+use crate::figures::raster::svg_to_png;
+use crate::figures::{bar_chart, line_chart, BarGroup, Series};
+use clap::Args;
+use std::path::{Path, PathBuf};
+
+/// Arguments of `ringlab figures`.
+#[derive(Debug, Args)]
+pub struct FiguresArgs {
+    /// A run directory (with cycle.csv), a sweep.csv, or a preset to run first.
+    pub input: PathBuf,
+    /// Output directory.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// PNG scale factor (1 = 900 × 540 px).
+    #[arg(long, default_value_t = 2.0)]
+    pub scale: f32,
+}
+
+/// A CSV with a header row, as columns of text.
+struct Csv {
+    header: Vec<String>,
+    rows: Vec<Vec<String>>,
+}
+
+fn read_csv(path: &Path) -> anyhow::Result<Csv> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| anyhow::anyhow!("{}: cannot read: {e}", path.display()))?;
+    let mut lines = text.lines().filter(|l| !l.trim().is_empty());
+    let header: Vec<String> = lines
+        .next()
+        .ok_or_else(|| anyhow::anyhow!("{}: empty file", path.display()))?
+        .split(',')
+        .map(|s| s.trim().to_string())
+        .collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|s| s.trim().to_string()).collect())
+        .collect();
+    Ok(Csv { header, rows })
+}
+
+impl Csv {
+    fn col(&self, name: &str) -> Option<usize> {
+        self.header.iter().position(|h| h == name)
+    }
+
+    fn num(&self, row: &[String], name: &str) -> f64 {
+        self.col(name)
+            .and_then(|i| row.get(i))
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(f64::NAN)
+    }
+
+    fn series(&self, x: &str, y: &str, label: &str) -> Option<Series> {
+        self.col(y)?;
+        let pts: Vec<(f64, f64)> = self
+            .rows
+            .iter()
+            .map(|r| (self.num(r, x), self.num(r, y)))
+            .collect();
+        pts.iter().any(|p| p.1.is_finite()).then(|| Series {
+            label: label.to_string(),
+            points: pts,
+        })
+    }
+}
+
+fn emit(
+    files: &mut Vec<(String, String, Vec<u8>)>,
+    name: &str,
+    svg: String,
+    scale: f32,
+) -> anyhow::Result<()> {
+    let png = svg_to_png(&svg, scale).map_err(|e| anyhow::anyhow!("{name}: {e}"))?;
+    files.push((name.to_string(), svg, png));
+    Ok(())
+}
+
+fn run_figures(
+    dir: &Path,
+    scale: f32,
+    files: &mut Vec<(String, String, Vec<u8>)>,
+) -> anyhow::Result<()> {
+    let c = read_csv(&dir.join("cycle.csv"))?;
+    let x = "crank_deg";
+    let range = (-360.0, 360.0);
+    let film: Vec<Series> = [
+        ("h_min_um", "smallest film"),
+        ("h_m_um", "h_m (undeformed ring)"),
+    ]
+    .iter()
+    .filter_map(|(y, l)| c.series(x, y, l))
+    .collect();
+    emit(
+        files,
+        "cycle_film",
+        line_chart(
+            "Film thickness over the cycle",
+            "crank angle (deg, 0 = firing TDC)",
+            "film thickness (µm)",
+            &film,
+            range,
+            &[],
+        ),
+        scale,
+    )?;
+    let fr: Vec<Series> = [
+        ("friction_viscous_N", "viscous"),
+        ("friction_boundary_N", "boundary"),
+        ("friction_total_N", "total"),
+    ]
+    .iter()
+    .filter_map(|(y, l)| c.series(x, y, l))
+    .collect();
+    emit(
+        files,
+        "cycle_friction",
+        line_chart(
+            "Ring friction (positive towards the crankcase)",
+            "crank angle (deg, 0 = firing TDC)",
+            "friction force (N)",
+            &fr,
+            range,
+            &[(0.0, String::new())],
+        ),
+        scale,
+    )?;
+    let pw: Vec<Series> = [
+        ("power_friction_W", "friction power"),
+        ("power_gas_W", "gas power (blow-by)"),
+    ]
+    .iter()
+    .filter_map(|(y, l)| c.series(x, y, l))
+    .collect();
+    emit(
+        files,
+        "cycle_power",
+        line_chart(
+            "Power losses over the cycle",
+            "crank angle (deg, 0 = firing TDC)",
+            "power (W)",
+            &pw,
+            range,
+            &[],
+        ),
+        scale,
+    )?;
+    let pr: Vec<Series> = [
+        ("p_chamber_bar", "chamber"),
+        ("p_topland_bar", "top land P1"),
+        ("p_behind_ring_bar", "behind ring P2"),
+        ("p_second_land_bar", "second land P3"),
+    ]
+    .iter()
+    .filter_map(|(y, l)| c.series(x, y, l))
+    .collect();
+    emit(
+        files,
+        "cycle_pressures",
+        line_chart(
+            "Gas pressures",
+            "crank angle (deg, 0 = firing TDC)",
+            "pressure (bar, absolute)",
+            &pr,
+            range,
+            &[],
+        ),
+        scale,
+    )?;
+    Ok(())
+}
+
+fn sweep_figures(
+    path: &Path,
+    scale: f32,
+    files: &mut Vec<(String, String, Vec<u8>)>,
+) -> anyhow::Result<()> {
+    let c = read_csv(path)?;
+    let first_summary = c.col("mean_power_friction_W").ok_or_else(|| {
+        anyhow::anyhow!(
+            "{}: not a sweep table (no mean_power_friction_W column)",
+            path.display()
+        )
+    })?;
+    let keys: Vec<String> = c.header[..first_summary].to_vec();
+    let model_col = keys.iter().position(|k| k == "model.kind");
+    let group_keys: Vec<usize> = (0..keys.len()).filter(|&i| Some(i) != model_col).collect();
+    let group_of = |r: &[String]| {
+        group_keys
+            .iter()
+            .map(|&i| r[i].clone())
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    let mut groups: Vec<String> = Vec::new();
+    let mut models: Vec<String> = Vec::new();
+    for r in &c.rows {
+        let g = group_of(r);
+        if !groups.contains(&g) {
+            groups.push(g);
+        }
+        let m = model_col.map_or("run".to_string(), |i| r[i].clone());
+        if !models.contains(&m) {
+            models.push(m);
+        }
+    }
+    // Bars: friction power per model, then gas power where a model has it.
+    let mut labels: Vec<String> = models.iter().map(|m| format!("friction, {m}")).collect();
+    let gas_models: Vec<String> = models
+        .iter()
+        .filter(|m| {
+            c.rows.iter().any(|r| {
+                model_col.is_none_or(|i| &r[i] == *m) && c.num(r, "mean_power_gas_W").is_finite()
+            })
+        })
+        .cloned()
+        .collect();
+    labels.extend(gas_models.iter().map(|m| format!("gas, {m}")));
+    let value = |g: &str, m: &str, col: &str| {
+        c.rows
+            .iter()
+            .find(|r| group_of(r) == g && model_col.is_none_or(|i| r[i] == m))
+            .map_or(f64::NAN, |r| c.num(r, col))
+    };
+    let bars: Vec<BarGroup> = groups
+        .iter()
+        .map(|g| BarGroup {
+            label: g.clone(),
+            values: models
+                .iter()
+                .map(|m| value(g, m, "mean_power_friction_W"))
+                .chain(gas_models.iter().map(|m| value(g, m, "mean_power_gas_W")))
+                .collect(),
+        })
+        .collect();
+    let x_label = if group_keys.len() == 1 {
+        keys[group_keys[0]].clone()
+    } else {
+        group_keys
+            .iter()
+            .map(|&i| keys[i].clone())
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    emit(
+        files,
+        "losses",
+        bar_chart(
+            "Cycle-mean power losses of the top ring",
+            &x_label,
+            "mean power loss (W)",
+            &labels,
+            &bars,
+        ),
+        scale,
+    )?;
+    Ok(())
+}
+
+/// `ringlab figures`.
+pub fn figures(a: &FiguresArgs) -> anyhow::Result<()> {
+    if !(a.scale > 0.0 && a.scale <= 8.0) {
+        anyhow::bail!("--scale {} is out of range: allowed (0, 8]", a.scale);
+    }
+    let mut files = Vec::new();
+    let input = &a.input;
+    if input.is_dir() {
+        run_figures(input, a.scale, &mut files)?;
+    } else if input.extension().is_some_and(|e| e == "csv") {
+        sweep_figures(input, a.scale, &mut files)?;
+    } else if input.extension().is_some_and(|e| e == "toml") {
+        let run_dir = a.out.join("run");
+        super::run::run(&super::run::RunArgs {
+            preset: input.to_string_lossy().to_string(),
+            model: None,
+            sets: vec![],
+            out: Some(run_dir.clone()),
+            fields: None,
+            quiet: true,
+        })?;
+        run_figures(&run_dir, a.scale, &mut files)?;
+    } else {
+        anyhow::bail!(
+            "{}: expected a run directory, a sweep .csv or a preset .toml",
+            input.display()
+        );
+    }
+    let mut text_files: Vec<(String, String)> = Vec::new();
+    for (name, svg, _) in &files {
+        text_files.push((format!("{name}.svg"), svg.clone()));
+    }
+    let refs: Vec<(&str, String)> = text_files
+        .iter()
+        .map(|(n, s)| (n.as_str(), s.clone()))
+        .collect();
+    write_outputs(&a.out, &refs)?;
+    for (name, _, png) in &files {
+        let path = a.out.join(format!("{name}.png"));
+        crate::output::write_atomic(&path, png)
+            .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", path.display()))?;
+    }
+    println!(
+        "wrote {} figures (SVG and PNG) to {}: {}",
+        files.len(),
+        a.out.display(),
+        files
+            .iter()
+            .map(|f| f.0.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    Ok(())
+}
