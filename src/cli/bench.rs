@@ -41,12 +41,18 @@ pub fn bench(a: &BenchArgs) -> anyhow::Result<()> {
         "Reynolds + contact + friction at one station, {} nodes: {:.2} µs cold, {:.2} µs warm-started",
         params.numerics.nodes_x, cold_us, warm_us
     );
-    for model in [ModelKind::Rigid] {
+    for model in [ModelKind::Rigid, ModelKind::Flexible, ModelKind::Blowby] {
         let mut p = params.clone();
         p.model = model;
         let mut per_cycle = Vec::new();
         let mut cycles = 0;
-        for _ in 0..a.repeat.max(1) {
+        // The coupled models take seconds: one run each.
+        let repeats = if model == ModelKind::Rigid {
+            a.repeat.max(1)
+        } else {
+            1
+        };
+        for _ in 0..repeats {
             let stepper = CycleStepper::new(p.clone())?;
             let t0 = Instant::now();
             let r = super::run::solve_verbose(stepper, true)?;
