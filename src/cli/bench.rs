@@ -63,14 +63,15 @@ pub fn bench(a: &BenchArgs) -> anyhow::Result<()> {
         per_cycle.sort_by(|x, y| x.total_cmp(y));
         let med = per_cycle[per_cycle.len() / 2];
         println!(
-            "{} cycle at {}° steps: median {:.2} ms per cycle (min {:.2}, max {:.2}; {} runs of {} cycles, one core)",
+            "{} cycle at {}° steps: median {:.2} ms per cycle (min {:.2}, max {:.2}; {} runs of {} cycles; {})",
             model.as_str(),
             p.numerics.crank_step_deg,
             med,
             per_cycle[0],
             per_cycle[per_cycle.len() - 1],
             per_cycle.len(),
-            cycles
+            cycles,
+            if model == ModelKind::Rigid { "one core" } else { "film stations in parallel on all cores" }
         );
     }
     Ok(())
