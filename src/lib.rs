@@ -18,3 +18,7 @@ pub mod preset;
 
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
+
+/// The desktop explorer (feature `gui`, native only).
+#[cfg(all(feature = "gui", not(target_arch = "wasm32")))]
+pub mod app;

@@ -1,6 +1,17 @@
-//! The `ringlab` command line. Errors are reported once, here.
+//! The `ringlab` command line. Errors are reported once, here. With no
+//! subcommand (and the `gui` feature) it opens the explorer.
 
 fn main() -> std::process::ExitCode {
+    #[cfg(feature = "gui")]
+    if std::env::args_os().len() <= 1 {
+        return match ringlab::app::run_native() {
+            Ok(()) => std::process::ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("error: cannot open the explorer window: {e}");
+                std::process::ExitCode::FAILURE
+            }
+        };
+    }
     ringlab_cli::main()
 }
 

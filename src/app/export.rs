@@ -1,0 +1,258 @@
+//! Export: the cycle CSV, the fields at the current angle, the summary
+//! JSON, the compare table, and each cycle plot as SVG (written from the
+//! plotted series, [`super::svg`]) or PNG. PNG: the plot's rectangle of an
+//! egui screenshot (`ViewportCommand::Screenshot`) of the cycle tab,
+//! resampled to the chosen size. Every file is written atomically
+//! ([`crate::output::write_atomic`]); a failed write says why.
+
+use super::plot_spec::PlotSpec;
+use super::state::RunResult;
+use crate::model::CycleResult;
+use crate::output::{cycle_csv, fields_csv, summary_json, write_atomic};
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// The export settings (persisted).
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(default)]
+pub struct ExportState {
+    /// Output directory.
+    pub dir: String,
+    /// Figure width (px).
+    pub width: u32,
+    /// Figure height (px).
+    pub height: u32,
+}
+
+impl Default for ExportState {
+    fn default() -> Self {
+        Self {
+            dir: "out/gui".into(),
+            width: 900,
+            height: 420,
+        }
+    }
+}
+
+/// What the export tab asks the app to do.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ExportAction {
+    /// Nothing.
+    None,
+    /// Write cycle.csv.
+    CycleCsv,
+    /// Write fields at the current angle.
+    FieldsCsv,
+    /// Write summary.json.
+    SummaryJson,
+    /// Write compare.csv.
+    CompareCsv,
+    /// Write a plot as SVG.
+    Svg(&'static str),
+    /// Write a plot as PNG (via a screenshot).
+    Png(&'static str),
+    /// Everything (CSV, JSON, every SVG).
+    All,
+}
+
+/// Writes `contents` to `dir/name` atomically, creating `dir`.
+pub fn write_file(dir: &Path, name: &str, contents: &[u8]) -> Result<PathBuf, String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    let path = dir.join(name);
+    write_atomic(&path, contents).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    Ok(path)
+}
+
+/// cycle.csv of a run.
+pub fn cycle_csv_text(run: &RunResult) -> String {
+    cycle_csv(&run.result, run.params.model)
+}
+
+/// The fields CSV at the step nearest `angle_deg` (long format).
+pub fn fields_at_text(run: &RunResult, angle_deg: f64) -> Option<String> {
+    let i =
+        super::timeline::nearest_index(run.result.fields.iter().map(|f| f.crank_deg), angle_deg)?;
+    let one = CycleResult {
+        frames: Vec::new(),
+        fields: vec![run.result.fields[i].clone()],
+        nodes_x_m: run.result.nodes_x_m.clone(),
+        stations_theta_rad: run.result.stations_theta_rad.clone(),
+        summary: run.result.summary.clone(),
+    };
+    Some(fields_csv(&one))
+}
+
+/// summary.json of a run (with its wall time).
+pub fn summary_text(run: &RunResult) -> String {
+    let mut s = run.result.summary.clone();
+    s.wall_time_s = run.wall_s;
+    summary_json(&s)
+}
+
+/// The fields file name at an angle.
+pub fn fields_name(angle_deg: f64) -> String {
+    let a = angle_deg.round() as i64;
+    if a < 0 {
+        format!("fields_at_m{}deg.csv", -a)
+    } else {
+        format!("fields_at_{a}deg.csv")
+    }
+}
+
+impl ExportState {
+    /// The tab: returns what to write.
+    pub fn ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        have_result: bool,
+        specs: &[PlotSpec],
+        angle_deg: f64,
+    ) -> ExportAction {
+        let mut act = ExportAction::None;
+        ui.horizontal(|ui| {
+            let lab = ui.label("Directory");
+            ui.add(egui::TextEdit::singleline(&mut self.dir).desired_width(300.0))
+                .labelled_by(lab.id);
+            if ui
+                .button("Choose…")
+                .on_hover_text("pick the output directory")
+                .clicked()
+            {
+                if let Some(d) = rfd::FileDialog::new()
+                    .set_directory(&self.dir)
+                    .pick_folder()
+                {
+                    self.dir = d.display().to_string();
+                }
+            }
+        });
+        ui.add_space(6.0);
+        ui.add_enabled_ui(have_result, |ui| {
+            ui.strong("Data");
+            ui.horizontal_wrapped(|ui| {
+                if ui
+                    .button("Cycle CSV")
+                    .on_hover_text("cycle.csv: one row per crank step, units in the headers")
+                    .clicked()
+                {
+                    act = ExportAction::CycleCsv;
+                }
+                if ui
+                    .button("Fields CSV")
+                    .on_hover_text(format!(
+                        "{}: h, p, cavitation at the current angle",
+                        fields_name(angle_deg)
+                    ))
+                    .clicked()
+                {
+                    act = ExportAction::FieldsCsv;
+                }
+                if ui
+                    .button("Summary JSON")
+                    .on_hover_text("summary.json: cycle means, windows, solver statistics")
+                    .clicked()
+                {
+                    act = ExportAction::SummaryJson;
+                }
+                if ui
+                    .button("Compare CSV")
+                    .on_hover_text("compare.csv: the compare tab's table")
+                    .clicked()
+                {
+                    act = ExportAction::CompareCsv;
+                }
+                if ui
+                    .button("Export all")
+                    .on_hover_text("CSV, JSON and every plot as SVG")
+                    .clicked()
+                {
+                    act = ExportAction::All;
+                }
+            });
+            ui.add_space(6.0);
+            ui.strong("Figures");
+            ui.horizontal(|ui| {
+                ui.add(
+                    egui::DragValue::new(&mut self.width)
+                        .range(200..=4000)
+                        .suffix(" px"),
+                )
+                .on_hover_text("figure width");
+                ui.label("×");
+                ui.add(
+                    egui::DragValue::new(&mut self.height)
+                        .range(150..=3000)
+                        .suffix(" px"),
+                )
+                .on_hover_text("figure height");
+            });
+            egui::Grid::new("export_plots").show(ui, |ui| {
+                for s in specs {
+                    ui.label(&s.title);
+                    if ui
+                        .button(format!("{} SVG", s.id))
+                        .on_hover_text("vector figure from the plotted series")
+                        .clicked()
+                    {
+                        act = ExportAction::Svg(s.id);
+                    }
+                    if ui
+                        .button(format!("{} PNG", s.id))
+                        .on_hover_text("screenshot of the plot, resampled to the size")
+                        .clicked()
+                    {
+                        act = ExportAction::Png(s.id);
+                    }
+                    ui.end_row();
+                }
+            });
+        });
+        if !have_result {
+            ui.weak("Run first: there is nothing to export yet.");
+        }
+        act
+    }
+}
+
+/// Crops a screenshot to `rect` (points), resamples it to `w` × `h` and
+/// encodes it as PNG.
+pub fn png_from_screenshot(
+    img: &egui::ColorImage,
+    rect: egui::Rect,
+    pixels_per_point: f32,
+    w: u32,
+    h: u32,
+) -> Result<Vec<u8>, String> {
+    let [iw, ih] = img.size;
+    let x0 = ((rect.left() * pixels_per_point).max(0.0) as usize).min(iw);
+    let y0 = ((rect.top() * pixels_per_point).max(0.0) as usize).min(ih);
+    let x1 = ((rect.right() * pixels_per_point) as usize).clamp(x0, iw);
+    let y1 = ((rect.bottom() * pixels_per_point) as usize).clamp(y0, ih);
+    if x1 <= x0 || y1 <= y0 {
+        return Err("the plot is not on screen".into());
+    }
+    let mut buf = image::RgbaImage::new((x1 - x0) as u32, (y1 - y0) as u32);
+    for y in y0..y1 {
+        for x in x0..x1 {
+            let c = img.pixels[y * iw + x];
+            buf.put_pixel(
+                (x - x0) as u32,
+                (y - y0) as u32,
+                image::Rgba(c.to_srgba_unmultiplied()),
+            );
+        }
+    }
+    let out = image::imageops::resize(
+        &buf,
+        w.max(1),
+        h.max(1),
+        image::imageops::FilterType::Triangle,
+    );
+    let mut bytes = Vec::new();
+    out.write_to(
+        &mut std::io::Cursor::new(&mut bytes),
+        image::ImageFormat::Png,
+    )
+    .map_err(|e| format!("PNG encoding failed: {e}"))?;
+    Ok(bytes)
+}

@@ -1,0 +1,44 @@
+//! The desktop explorer (feature `gui`): an eframe app over the cycle
+//! stepper. Data flows one way: the parameter panel builds validated
+//! [`crate::model::Params`], the [`runner`] drives the stepper on a
+//! background thread and streams frames back over one channel, and the
+//! views only read the results they are given (no view calls the solver).
+//!
+//! One file per view: [`params_panel`], [`runner`], [`cycle_plots`],
+//! [`timeline`], [`schematic`], [`polar`], [`fields`], [`modes`],
+//! [`compare`], [`export`]; [`state`] holds the app and its layout.
+
+pub mod colormap;
+pub mod compare;
+pub mod cycle_plots;
+pub mod export;
+pub mod fields;
+pub mod modes;
+pub mod params_panel;
+pub mod plot_spec;
+pub mod polar;
+pub mod presets;
+pub mod runner;
+pub mod schematic;
+pub mod state;
+pub mod svg;
+pub mod timeline;
+
+pub use state::{ExplorerApp, RunResult, Tab};
+
+/// Opens the explorer window on the default preset (or the saved state).
+pub fn run_native() -> eframe::Result<()> {
+    let options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_title("ringlab explorer")
+            .with_inner_size([1280.0, 800.0])
+            .with_min_inner_size([800.0, 500.0])
+            .with_drag_and_drop(true),
+        ..Default::default()
+    };
+    eframe::run_native(
+        "ringlab",
+        options,
+        Box::new(|cc| Ok(Box::new(ExplorerApp::from_storage(cc.storage)))),
+    )
+}

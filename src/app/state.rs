@@ -1,0 +1,1000 @@
+//! The app: its state, persistence and layout. Each frame it polls the
+//! runner, advances the timeline and lays out the toolbar, the parameters
+//! panel, the timeline bar and the selected tab.
+
+use super::compare::{Compare, CompareAction, KeptSave, SweepState};
+use super::cycle_plots::cycle_plots_ui;
+use super::export::{self, ExportAction, ExportState};
+use super::fields::{field_map_ui, profile_ui, FieldKind};
+use super::modes::{compute_modes, ModesData, ModesView};
+use super::params_panel::{with_value, EditorSave, ParamEditor};
+use super::plot_spec::{cycle_specs, PlotSpec, Source};
+use super::presets::{list_presets, PresetEntry};
+use super::runner::{JobKind, RunMsg, Runner};
+use super::timeline::Timeline;
+use crate::model::{CycleResult, Frame, Params};
+use egui::{Color32, Rect, RichText, Vec2};
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+use std::sync::mpsc::{channel, Receiver, Sender};
+use std::sync::Arc;
+
+/// The tabs of the central area.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub enum Tab {
+    /// Cycle plots.
+    #[default]
+    Cycle,
+    /// Schematic, ring deflection, film and pressure fields.
+    RingFilm,
+    /// Natural modes.
+    Modes,
+    /// Kept runs and sweeps.
+    Compare,
+    /// Files.
+    Export,
+}
+
+impl Tab {
+    const ALL: [(Tab, &'static str); 5] = [
+        (Tab::Cycle, "Cycle plots"),
+        (Tab::RingFilm, "Ring & film"),
+        (Tab::Modes, "Modes"),
+        (Tab::Compare, "Compare"),
+        (Tab::Export, "Export"),
+    ];
+}
+
+/// A complete run: its parameters, preset and result.
+pub struct RunResult {
+    /// Parameters it ran.
+    pub params: Params,
+    /// The preset it ran (TOML).
+    pub preset_text: String,
+    /// The result (last cycle, every field).
+    pub result: CycleResult,
+    /// Wall time (s).
+    pub wall_s: f64,
+}
+
+impl RunResult {
+    /// Composite roughness σ (µm).
+    pub fn sigma_um(&self) -> f64 {
+        self.params.sigma_m * 1e6
+    }
+}
+
+/// What is persisted between launches.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq, Default)]
+#[serde(default)]
+pub struct AppSave {
+    /// The parameters being edited.
+    pub editor: EditorSave,
+    /// Kept runs' presets.
+    pub kept: Vec<KeptSave>,
+    /// Sweep settings.
+    pub sweep: SweepState,
+    /// Selected tab.
+    pub tab: Tab,
+    /// Auto re-run on change.
+    pub auto_run: bool,
+    /// Timeline settings.
+    pub timeline: Timeline,
+    /// Deflection exaggeration.
+    pub exaggeration: f64,
+    /// Station of the profile plots.
+    pub station: usize,
+    /// Export settings.
+    pub export: ExportState,
+}
+
+/// A status line message.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Status {
+    /// Text.
+    pub text: String,
+    /// An error (red).
+    pub error: bool,
+}
+
+enum Pending {
+    Single {
+        params: Box<Params>,
+        preset_text: String,
+        keep_into: Option<usize>,
+    },
+    Sweep,
+}
+
+/// The explorer app.
+pub struct ExplorerApp {
+    /// The parameters.
+    pub editor: ParamEditor,
+    /// The picker's presets.
+    pub presets: Vec<PresetEntry>,
+    /// The runner.
+    pub runner: Runner,
+    /// The last complete result.
+    pub result: Option<Arc<RunResult>>,
+    /// Frames of the cycle being computed.
+    pub streaming: Vec<Frame>,
+    /// The timeline.
+    pub timeline: Timeline,
+    /// Kept runs and the sweep.
+    pub compare: Compare,
+    /// Export settings.
+    pub export: ExportState,
+    /// Modes tab.
+    pub modes_view: ModesView,
+    /// Selected tab.
+    pub tab: Tab,
+    /// Auto re-run on change.
+    pub auto_run: bool,
+    /// Deflection exaggeration.
+    pub exaggeration: f64,
+    /// Station of the profile plots.
+    pub station: usize,
+    /// Status line.
+    pub status: Status,
+    pending: Option<Pending>,
+    ran_revision: u64,
+    changed_at: Option<f64>,
+    modes_cache: Option<(u64, Result<ModesData, String>)>,
+    plot_rects: BTreeMap<&'static str, Rect>,
+    png_request: Option<(&'static str, u8)>,
+    shots: (
+        Sender<Arc<egui::ColorImage>>,
+        Receiver<Arc<egui::ColorImage>>,
+    ),
+    png_waiting: Option<&'static str>,
+    /// Start a run on the first frame (the desktop app; not the tests).
+    pub run_on_start: bool,
+}
+
+impl Default for ExplorerApp {
+    fn default() -> Self {
+        Self::from_save(AppSave {
+            exaggeration: 2000.0,
+            ..Default::default()
+        })
+    }
+}
+
+impl ExplorerApp {
+    /// Restores the app from eframe's storage (or starts fresh).
+    pub fn from_storage(storage: Option<&dyn eframe::Storage>) -> Self {
+        let save: Option<AppSave> = storage.and_then(|s| eframe::get_value(s, eframe::APP_KEY));
+        let mut app = match save {
+            Some(s) => Self::from_save(s),
+            None => Self::default(),
+        };
+        app.run_on_start = true;
+        app
+    }
+
+    /// The app from a saved state.
+    pub fn from_save(s: AppSave) -> Self {
+        let mut timeline = s.timeline.clone();
+        timeline.playing = false;
+        Self {
+            editor: ParamEditor::from_save(&s.editor),
+            presets: list_presets(std::path::Path::new("presets")),
+            runner: Runner::default(),
+            result: None,
+            streaming: Vec::new(),
+            timeline,
+            compare: Compare::from_save(&s.kept, s.sweep.clone()),
+            export: s.export.clone(),
+            modes_view: ModesView::default(),
+            tab: s.tab,
+            auto_run: s.auto_run,
+            exaggeration: if s.exaggeration > 0.0 {
+                s.exaggeration
+            } else {
+                2000.0
+            },
+            station: s.station,
+            status: Status::default(),
+            pending: None,
+            ran_revision: 0,
+            changed_at: None,
+            modes_cache: None,
+            plot_rects: BTreeMap::new(),
+            png_request: None,
+            shots: channel(),
+            png_waiting: None,
+            run_on_start: false,
+        }
+    }
+
+    /// An app on preset text (tests, files given on the command line).
+    pub fn with_preset(label: &str, text: &str, base_dir: PathBuf) -> Result<Self, String> {
+        let mut app = Self::default();
+        app.editor.load_text(label, text, base_dir)?;
+        Ok(app)
+    }
+
+    /// What to persist.
+    pub fn to_save(&self) -> AppSave {
+        AppSave {
+            editor: self.editor.to_save(),
+            kept: self.compare.to_save(),
+            sweep: self.compare.sweep.clone(),
+            tab: self.tab,
+            auto_run: self.auto_run,
+            timeline: self.timeline.clone(),
+            exaggeration: self.exaggeration,
+            station: self.station,
+            export: self.export.clone(),
+        }
+    }
+
+    fn say(&mut self, text: impl Into<String>, error: bool) {
+        self.status = Status {
+            text: text.into(),
+            error,
+        };
+    }
+
+    /// Starts a run of the current parameters (cancelling any other job);
+    /// refused, with the reason in the status line, if they are invalid.
+    pub fn start_run(&mut self, ctx: Option<egui::Context>) -> bool {
+        let Some(params) = self.editor.params().cloned() else {
+            let why = self.editor.problem().unwrap_or_default();
+            self.say(format!("not run: {why}"), true);
+            return false;
+        };
+        self.ran_revision = self.editor.revision;
+        self.changed_at = None;
+        self.streaming.clear();
+        self.pending = Some(Pending::Single {
+            params: Box::new(params.clone()),
+            preset_text: self.editor.toml_text(),
+            keep_into: None,
+        });
+        self.runner.start(JobKind::Single(Box::new(params)), ctx);
+        self.say("running…", false);
+        true
+    }
+
+    /// Cancels the running job.
+    pub fn cancel_run(&mut self) {
+        if self.runner.is_running() {
+            self.runner.cancel();
+            self.pending = None;
+            self.streaming.clear();
+            self.say("cancelled", false);
+        }
+    }
+
+    /// Sets the shown result directly (tests, snapshots).
+    pub fn set_result(&mut self, params: Params, result: CycleResult) {
+        self.result = Some(Arc::new(RunResult {
+            params,
+            preset_text: self.editor.toml_text(),
+            result,
+            wall_s: 0.0,
+        }));
+    }
+
+    /// Keeps the current result as a named snapshot (fields dropped to save memory).
+    pub fn keep_current(&mut self, name: &str) -> bool {
+        let Some(r) = &self.result else { return false };
+        self.compare.keep(
+            name.to_string(),
+            r.preset_text.clone(),
+            r.result.frames.clone(),
+            r.result.summary.clone(),
+        );
+        true
+    }
+
+    fn start_sweep(&mut self, ctx: Option<egui::Context>) {
+        let sw = &self.compare.sweep;
+        let values = match super::compare::parse_values(&sw.values_text) {
+            Ok(v) => v,
+            Err(e) => {
+                self.compare.sweep.error = Some(e);
+                return;
+            }
+        };
+        let key = sw.key.clone();
+        let mut cases = Vec::new();
+        for v in values {
+            let value = match self.editor.value(&key) {
+                Some(toml::Value::Integer(_)) => toml::Value::Integer(v.round() as i64),
+                _ => toml::Value::Float(v),
+            };
+            let file = match with_value(&self.editor.file, &key, Some(value)) {
+                Ok(f) => f,
+                Err(e) => {
+                    self.compare.sweep.error = Some(format!("{key} = {v}: {e}"));
+                    return;
+                }
+            };
+            match self.editor.validate_file(&file) {
+                Ok(p) => cases.push((v, p)),
+                Err(e) => {
+                    self.compare.sweep.error = Some(format!("{key} = {v}: {e}"));
+                    return;
+                }
+            }
+        }
+        self.compare.sweep.error = None;
+        self.compare.sweep.points.clear();
+        self.pending = Some(Pending::Sweep);
+        self.runner.start(JobKind::Sweep { key, cases }, ctx);
+        self.say("sweep running…", false);
+    }
+
+    fn rerun_kept(&mut self, i: usize, ctx: Option<egui::Context>) {
+        let Some(k) = self.compare.kept.get(i) else {
+            return;
+        };
+        let text = k.preset_text.clone();
+        let lp =
+            match crate::preset::parse_preset(&k.name, &text, self.editor.base_dir.clone(), &[]) {
+                Ok(lp) => lp,
+                Err(e) => return self.say(e.to_string(), true),
+            };
+        match self.editor.validate_file(&lp.file) {
+            Ok(p) => {
+                self.pending = Some(Pending::Single {
+                    params: Box::new(p.clone()),
+                    preset_text: text,
+                    keep_into: Some(i),
+                });
+                self.runner.start(JobKind::Single(Box::new(p)), ctx);
+                self.say(format!("re-running {}…", k.name), false);
+            }
+            Err(e) => self.say(e.to_string(), true),
+        }
+    }
+
+    /// Polls the runner: streams frames, takes a finished result.
+    pub fn poll_runner(&mut self) {
+        for m in self.runner.poll() {
+            match m {
+                RunMsg::Progress { .. } => {}
+                RunMsg::Frames(f) => self.streaming = f,
+                RunMsg::Done { result, wall_s } => {
+                    self.streaming.clear();
+                    if let Some(Pending::Single {
+                        params,
+                        preset_text,
+                        keep_into,
+                    }) = self.pending.take()
+                    {
+                        match keep_into.and_then(|i| self.compare.kept.get_mut(i)) {
+                            Some(k) => {
+                                k.frames = Some(Arc::new(result.frames.clone()));
+                                k.summary = Some(result.summary.clone());
+                                let name = k.name.clone();
+                                self.say(format!("{name}: done in {wall_s:.2} s"), false);
+                            }
+                            None => {
+                                let s = &result.summary;
+                                let msg = format!(
+                                    "done in {wall_s:.2} s: mean P_f = {:.2} W, min h = {:.3} µm{}",
+                                    s.mean_power_friction_W,
+                                    s.min_h_um,
+                                    if s.periodic {
+                                        ""
+                                    } else {
+                                        " (not periodic: raise max cycles)"
+                                    }
+                                );
+                                self.result = Some(Arc::new(RunResult {
+                                    params: *params,
+                                    preset_text,
+                                    result: *result,
+                                    wall_s,
+                                }));
+                                self.say(msg, false);
+                            }
+                        }
+                    }
+                }
+                RunMsg::SweepCase { value, summary, .. } => {
+                    self.compare.sweep.points.push((value, *summary));
+                }
+                RunMsg::SweepDone => {
+                    self.pending = None;
+                    self.say(
+                        format!("sweep done: {} cases", self.compare.sweep.points.len()),
+                        false,
+                    );
+                }
+                RunMsg::Failed(e) => {
+                    self.pending = None;
+                    self.streaming.clear();
+                    self.say(format!("run failed: {e}"), true);
+                }
+                RunMsg::Cancelled => {
+                    self.pending = None;
+                    self.streaming.clear();
+                }
+            }
+        }
+    }
+
+    fn load_entry(&mut self, e: &PresetEntry) {
+        match self.editor.load_entry(e) {
+            Ok(()) => self.say(format!("loaded {}", e.label()), false),
+            Err(m) => self.say(m, true),
+        }
+    }
+
+    /// Loads a preset file from disk.
+    pub fn load_preset_path(&mut self, path: &std::path::Path) {
+        match std::fs::read_to_string(path) {
+            Ok(text) => {
+                let e = PresetEntry {
+                    name: path
+                        .file_name()
+                        .map(|n| n.to_string_lossy().to_string())
+                        .unwrap_or_default(),
+                    path: Some(path.to_path_buf()),
+                    text,
+                };
+                self.load_entry(&e);
+            }
+            Err(err) => self.say(
+                format!("{}: cannot read the file: {err}", path.display()),
+                true,
+            ),
+        }
+    }
+
+    /// Imports a pressure trace from text.
+    pub fn import_pressure(&mut self, path: &str, text: String) {
+        match self.editor.import_pressure_csv(path, text) {
+            Ok(()) => self.say(
+                format!("pressure trace {path} imported (pressure.kind = csv)"),
+                false,
+            ),
+            Err(e) => self.say(e, true),
+        }
+    }
+
+    fn save_preset_dialog(&mut self) {
+        let Some(path) = rfd::FileDialog::new()
+            .add_filter("preset", &["toml"])
+            .set_file_name("preset.toml")
+            .save_file()
+        else {
+            return;
+        };
+        let text = self.editor.toml_text();
+        match crate::output::write_atomic(&path, text.as_bytes()) {
+            Ok(()) => self.say(format!("saved {}", path.display()), false),
+            Err(e) => self.say(format!("cannot write {}: {e}", path.display()), true),
+        }
+    }
+
+    fn handle_dropped(&mut self, ctx: &egui::Context) {
+        let dropped = ctx.input(|i| i.raw.dropped_files.clone());
+        for f in dropped {
+            let path = f.path().to_path_buf();
+            let name = path.display().to_string();
+            let text = f
+                .bytes()
+                .and_then(|b| String::from_utf8(b).map_err(|e| e.to_string()));
+            let text = match text {
+                Ok(t) => t,
+                Err(e) => {
+                    self.say(format!("{name}: cannot read the dropped file: {e}"), true);
+                    continue;
+                }
+            };
+            let lower = name.to_lowercase();
+            if lower.ends_with(".toml") {
+                let e = PresetEntry {
+                    name: path
+                        .file_name()
+                        .map(|n| n.to_string_lossy().to_string())
+                        .unwrap_or_else(|| name.clone()),
+                    path: path.is_absolute().then(|| path.clone()),
+                    text,
+                };
+                self.load_entry(&e);
+            } else if lower.ends_with(".csv") {
+                self.import_pressure(&name, text);
+            } else {
+                self.say(
+                    format!("{name}: drop a preset (.toml) or a pressure trace (.csv)"),
+                    true,
+                );
+            }
+        }
+    }
+
+    /// The cycle plots' specs (current result, kept runs, streaming cycle).
+    pub fn plot_specs(&self) -> Vec<PlotSpec> {
+        let mut sources = Vec::new();
+        if let Some(r) = &self.result {
+            sources.push(Source {
+                name: "",
+                frames: &r.result.frames,
+                dashed: false,
+                color: None,
+            });
+        }
+        for k in &self.compare.kept {
+            if let (true, Some(f)) = (k.visible, &k.frames) {
+                sources.push(Source {
+                    name: &k.name,
+                    frames: f,
+                    dashed: true,
+                    color: Some(super::colormap::palette(k.color)),
+                });
+            }
+        }
+        if !self.streaming.is_empty() {
+            sources.push(Source {
+                name: "running",
+                frames: &self.streaming,
+                dashed: true,
+                color: Some(Color32::from_gray(120)),
+            });
+        }
+        let sigma = self
+            .result
+            .as_ref()
+            .map(|r| r.sigma_um())
+            .or_else(|| self.editor.params().map(|p| p.sigma_m * 1e6))
+            .unwrap_or(f64::NAN);
+        cycle_specs(&sources, sigma)
+    }
+
+    fn modes_data(&mut self) -> Option<&Result<ModesData, String>> {
+        let rev = self.editor.revision;
+        let fresh = self.modes_cache.as_ref().is_some_and(|(r, _)| *r == rev);
+        if !fresh {
+            let p = self.editor.params()?;
+            self.modes_cache = Some((rev, compute_modes(p)));
+        }
+        self.modes_cache.as_ref().map(|(_, d)| d)
+    }
+
+    fn do_export(&mut self, act: ExportAction, ctx: &egui::Context) {
+        let dir = PathBuf::from(&self.export.dir);
+        let Some(run) = self.result.clone() else {
+            return self.say("nothing to export: run first", true);
+        };
+        let specs = self.plot_specs();
+        let (w, h) = (self.export.width, self.export.height);
+        let angle = self.timeline.angle_deg;
+        let mut files: Vec<(String, Vec<u8>)> = Vec::new();
+        match &act {
+            ExportAction::None => return,
+            ExportAction::CycleCsv => files.push((
+                "cycle.csv".into(),
+                export::cycle_csv_text(&run).into_bytes(),
+            )),
+            ExportAction::FieldsCsv => match export::fields_at_text(&run, angle) {
+                Some(t) => files.push((export::fields_name(angle), t.into_bytes())),
+                None => return self.say("this run has no fields captured", true),
+            },
+            ExportAction::SummaryJson => files.push((
+                "summary.json".into(),
+                export::summary_text(&run).into_bytes(),
+            )),
+            ExportAction::CompareCsv => files.push((
+                "compare.csv".into(),
+                self.compare
+                    .table_csv(Some(&run.result.summary))
+                    .into_bytes(),
+            )),
+            ExportAction::Svg(id) => {
+                if let Some(s) = specs.iter().find(|s| s.id == *id) {
+                    files.push((
+                        format!("{id}.svg"),
+                        super::svg::plot_svg(s, w, h, Some(angle)).into_bytes(),
+                    ));
+                }
+            }
+            ExportAction::Png(id) => {
+                self.tab = Tab::Cycle;
+                self.png_request = Some((id, 2));
+                ctx.request_repaint();
+                return;
+            }
+            ExportAction::All => {
+                files.push((
+                    "cycle.csv".into(),
+                    export::cycle_csv_text(&run).into_bytes(),
+                ));
+                files.push((
+                    "summary.json".into(),
+                    export::summary_text(&run).into_bytes(),
+                ));
+                files.push((
+                    "compare.csv".into(),
+                    self.compare
+                        .table_csv(Some(&run.result.summary))
+                        .into_bytes(),
+                ));
+                if let Some(t) = export::fields_at_text(&run, angle) {
+                    files.push((export::fields_name(angle), t.into_bytes()));
+                }
+                for s in &specs {
+                    files.push((
+                        format!("{}.svg", s.id),
+                        super::svg::plot_svg(s, w, h, Some(angle)).into_bytes(),
+                    ));
+                }
+            }
+        }
+        self.write_files(&dir, &files);
+    }
+
+    fn write_files(&mut self, dir: &std::path::Path, files: &[(String, Vec<u8>)]) {
+        let mut written = Vec::new();
+        for (name, bytes) in files {
+            match export::write_file(dir, name, bytes) {
+                Ok(p) => written.push(p.display().to_string()),
+                Err(e) => return self.say(e, true),
+            }
+        }
+        let msg = match written.as_slice() {
+            [one] => format!("wrote {one}"),
+            many => format!("wrote {} files to {}", many.len(), dir.display()),
+        };
+        self.say(msg, false);
+    }
+
+    fn handle_png(&mut self, ctx: &egui::Context) {
+        if let Some((id, n)) = self.png_request.take() {
+            if n > 0 {
+                self.png_request = Some((id, n - 1));
+                ctx.request_repaint();
+            } else {
+                let tx = self.shots.0.clone();
+                let c2 = ctx.clone();
+                ctx.request_screenshot(move |img| {
+                    let _ = tx.send(img);
+                    c2.request_repaint();
+                });
+                self.png_waiting = Some(id);
+            }
+        }
+        while let Ok(img) = self.shots.1.try_recv() {
+            let Some(id) = self.png_waiting.take() else {
+                continue;
+            };
+            let Some(rect) = self.plot_rects.get(id).copied() else {
+                self.say(format!("{id}: the plot is not on screen"), true);
+                continue;
+            };
+            let ppp = ctx.pixels_per_point();
+            match export::png_from_screenshot(
+                &img,
+                rect,
+                ppp,
+                self.export.width,
+                self.export.height,
+            ) {
+                Ok(bytes) => {
+                    let dir = PathBuf::from(&self.export.dir);
+                    self.write_files(&dir, &[(format!("{id}.png"), bytes)]);
+                }
+                Err(e) => self.say(format!("{id}.png: {e}"), true),
+            }
+        }
+    }
+
+    /// One frame of the whole app.
+    pub fn show(&mut self, ui: &mut egui::Ui) {
+        let ctx = ui.ctx().clone();
+        if std::mem::take(&mut self.run_on_start)
+            && self.result.is_none()
+            && self.editor.params().is_some()
+        {
+            self.start_run(Some(ctx.clone()));
+        }
+        self.poll_runner();
+        self.handle_dropped(&ctx);
+        self.handle_png(&ctx);
+        // auto re-run, debounced
+        let now = ctx.input(|i| i.time);
+        if self.editor.revision != self.ran_revision {
+            if self.changed_at.is_none() {
+                self.changed_at = Some(now);
+            }
+            if self.auto_run && self.editor.params().is_some() {
+                if let Some(t) = self.changed_at {
+                    if now - t > 0.6 {
+                        self.start_run(Some(ctx.clone()));
+                    } else {
+                        ctx.request_repaint_after(std::time::Duration::from_millis(120));
+                    }
+                }
+            }
+        }
+        let dt = ctx.input(|i| i.stable_dt as f64);
+        if self.timeline.advance(dt) {
+            ctx.request_repaint();
+        }
+        if self.runner.is_running() {
+            ctx.request_repaint_after(std::time::Duration::from_millis(50));
+        }
+        if ctx.input(|i| i.key_pressed(egui::Key::Space)) && !ctx.egui_wants_keyboard_input() {
+            self.timeline.playing = !self.timeline.playing;
+        }
+
+        egui::Panel::top("toolbar").show(ui, |ui| self.toolbar_ui(ui));
+        egui::Panel::left("params")
+            .resizable(true)
+            .default_size(330.0)
+            .show(ui, |ui| {
+                ui.heading("Parameters");
+                egui::ScrollArea::vertical()
+                    .id_salt("params_scroll")
+                    .show(ui, |ui| self.editor.ui(ui));
+            });
+        egui::Panel::bottom("timeline").show(ui, |ui| {
+            let frames = self
+                .result
+                .as_ref()
+                .map(|r| r.result.frames.as_slice())
+                .unwrap_or(&[]);
+            let frame = self.timeline.frame(frames).copied();
+            self.timeline.ui(ui, frame.as_ref());
+        });
+        egui::CentralPanel::default().show(ui, |ui| {
+            ui.horizontal(|ui| {
+                for (t, name) in Tab::ALL {
+                    ui.selectable_value(&mut self.tab, t, name);
+                }
+            });
+            ui.separator();
+            self.tab_ui(ui);
+        });
+    }
+
+    fn toolbar_ui(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal_wrapped(|ui| {
+            ui.strong("ringlab");
+            let lab = ui.label("Preset");
+            let current = self.editor.label.clone();
+            let mut chosen: Option<PresetEntry> = None;
+            egui::ComboBox::from_id_salt("preset_picker")
+                .selected_text(
+                    current
+                        .rsplit(['/', ':'])
+                        .next()
+                        .unwrap_or(&current)
+                        .to_string(),
+                )
+                .show_ui(ui, |ui| {
+                    for e in &self.presets {
+                        if ui.selectable_label(e.label() == current, &e.name).clicked() {
+                            chosen = Some(e.clone());
+                        }
+                    }
+                })
+                .response
+                .labelled_by(lab.id);
+            if let Some(e) = chosen {
+                self.load_entry(&e);
+            }
+            if ui.button("Load…").on_hover_text("open a preset file (.toml); or drop one on the window").clicked() {
+                if let Some(p) = rfd::FileDialog::new().add_filter("preset", &["toml"]).pick_file() {
+                    self.load_preset_path(&p);
+                }
+            }
+            if ui.button("Save…").on_hover_text("save the current parameters as a preset file").clicked() {
+                self.save_preset_dialog();
+            }
+            if ui.button("Reset").on_hover_text("back to the preset's values").clicked() {
+                self.editor.reset();
+                self.say("reset to the preset", false);
+            }
+            if ui
+                .button("Import pressure CSV…")
+                .on_hover_text("a chamber pressure trace: columns crank_deg, pressure_<unit> (bar, kpa, mpa, pa, psi); or drop it on the window")
+                .clicked()
+            {
+                if let Some(p) = rfd::FileDialog::new().add_filter("CSV", &["csv"]).pick_file() {
+                    match std::fs::read_to_string(&p) {
+                        Ok(t) => self.import_pressure(&p.display().to_string(), t),
+                        Err(e) => self.say(format!("{}: cannot read the file: {e}", p.display()), true),
+                    }
+                }
+            }
+            ui.separator();
+            let valid = self.editor.params().is_some();
+            let run = ui
+                .add_enabled(valid, egui::Button::new(RichText::new("Run").strong()))
+                .on_hover_text("solve the cycle on a background thread (a new run cancels the old)")
+                .on_disabled_hover_text(self.editor.problem().unwrap_or_default());
+            if run.clicked() {
+                self.start_run(Some(ui.ctx().clone()));
+            }
+            if self.runner.is_running() {
+                if ui.button("Cancel").clicked() {
+                    self.cancel_run();
+                    self.compare.sweep.error = None;
+                }
+                let left = self
+                    .runner
+                    .time_left_s()
+                    .map_or("estimating…".to_string(), |t| format!("{t:.1} s left"));
+                ui.add(
+                    egui::ProgressBar::new(self.runner.fraction as f32)
+                        .desired_width(200.0)
+                        .text(format!("cycle {} · {:.0} % · {left}", self.runner.cycle, 100.0 * self.runner.fraction)),
+                );
+            }
+            ui.checkbox(&mut self.auto_run, "Auto re-run")
+                .on_hover_text("run again 0.6 s after each valid change");
+        });
+        if !self.status.text.is_empty() {
+            let col = if self.status.error {
+                Color32::from_rgb(200, 40, 40)
+            } else {
+                ui.visuals().weak_text_color()
+            };
+            ui.label(RichText::new(&self.status.text).color(col));
+        }
+    }
+
+    fn tab_ui(&mut self, ui: &mut egui::Ui) {
+        match self.tab {
+            Tab::Cycle => self.cycle_tab(ui),
+            Tab::RingFilm => self.ring_film_tab(ui),
+            Tab::Modes => {
+                let time = ui.input(|i| i.time);
+                let animate = self.modes_view.animate;
+                let data = self.modes_data().cloned();
+                self.modes_view.ui(ui, data.as_ref(), time);
+                if animate {
+                    ui.ctx().request_repaint();
+                }
+            }
+            Tab::Compare => {
+                let current = self.result.as_ref().map(|r| r.result.summary.clone());
+                let keys = self.editor.numeric_keys();
+                let sweeping = self.runner.is_sweep();
+                match self.compare.ui(ui, current.as_ref(), sweeping, &keys) {
+                    CompareAction::None => {}
+                    CompareAction::Keep(name) => {
+                        self.keep_current(&name);
+                        self.say(format!("kept {name}"), false);
+                    }
+                    CompareAction::Rerun(i) => self.rerun_kept(i, Some(ui.ctx().clone())),
+                    CompareAction::Load(i) => {
+                        if let Some(k) = self.compare.kept.get(i) {
+                            let (name, text) = (k.name.clone(), k.preset_text.clone());
+                            let dir = self.editor.base_dir.clone();
+                            match self.editor.load_text(&name, &text, dir) {
+                                Ok(()) => self.say(format!("loaded {name}'s parameters"), false),
+                                Err(e) => self.say(e, true),
+                            }
+                        }
+                    }
+                    CompareAction::Sweep => self.start_sweep(Some(ui.ctx().clone())),
+                    CompareAction::CancelSweep => self.cancel_run(),
+                }
+            }
+            Tab::Export => {
+                let specs = self.plot_specs();
+                let act =
+                    self.export
+                        .ui(ui, self.result.is_some(), &specs, self.timeline.angle_deg);
+                let ctx = ui.ctx().clone();
+                self.do_export(act, &ctx);
+            }
+        }
+    }
+
+    /// The cycle tab (public for snapshot tests).
+    pub fn cycle_tab(&mut self, ui: &mut egui::Ui) {
+        let specs = self.plot_specs();
+        if specs.iter().all(|s| s.series.is_empty()) {
+            ui.label(match self.editor.problem() {
+                Some(p) => format!("Fix the parameters before running: {p}"),
+                None => {
+                    "No result yet: press Run (the default preset takes about a second).".into()
+                }
+            });
+            return;
+        }
+        self.plot_rects = cycle_plots_ui(ui, &specs, &mut self.timeline.angle_deg);
+    }
+
+    /// The ring & film tab (public for snapshot tests).
+    pub fn ring_film_tab(&mut self, ui: &mut egui::Ui) {
+        let Some(run) = self.result.clone() else {
+            ui.label("No result yet: press Run.");
+            return;
+        };
+        let r = &run.result;
+        let frame = self.timeline.frame(&r.frames).copied();
+        let field = super::timeline::nearest_index(
+            r.fields.iter().map(|f| f.crank_deg),
+            self.timeline.angle_deg,
+        )
+        .and_then(|i| r.fields.get(i));
+        let p_max = r.frames.iter().map(|f| f.p_chamber_pa).fold(0.0, f64::max);
+        let avail = ui.available_size();
+        let left_w = (avail.x * 0.36).max(200.0);
+        let gap_rad = run.params.ring.closed_gap_m
+            / run.params.ring.centroid_radius_m(run.params.engine.bore_m);
+        ui.horizontal_top(|ui| {
+            ui.vertical(|ui| {
+                let h = (avail.y * 0.5 - 30.0).max(150.0);
+                super::schematic::schematic_ui(
+                    ui,
+                    &run.params,
+                    frame.as_ref(),
+                    self.timeline.angle_deg,
+                    p_max,
+                    Vec2::new(left_w, h),
+                );
+                ui.add(
+                    egui::Slider::new(&mut self.exaggeration, 10.0..=100000.0)
+                        .logarithmic(true)
+                        .text("Deflection ×"),
+                );
+                let defl: Vec<f32> = field.map(|f| f.deflection_m.clone()).unwrap_or_default();
+                super::polar::polar_ui(
+                    ui,
+                    &r.stations_theta_rad,
+                    &defl,
+                    self.exaggeration,
+                    gap_rad,
+                    Vec2::new(left_w, h),
+                );
+            });
+            ui.vertical(|ui| {
+                let w = ui.available_width();
+                let Some(field) = field else {
+                    ui.label("This run has no fields captured.");
+                    return;
+                };
+                let mh = ((avail.y - 260.0) / 2.0).clamp(110.0, 260.0);
+                field_map_ui(
+                    ui,
+                    FieldKind::Film,
+                    field,
+                    &r.nodes_x_m,
+                    &r.stations_theta_rad,
+                    Vec2::new(w, mh),
+                );
+                field_map_ui(
+                    ui,
+                    FieldKind::Pressure,
+                    field,
+                    &r.nodes_x_m,
+                    &r.stations_theta_rad,
+                    Vec2::new(w, mh),
+                );
+                let ns = r.stations_theta_rad.len();
+                if ns > 1 {
+                    self.station = self.station.min(ns - 1);
+                    ui.add(
+                        egui::Slider::new(&mut self.station, 0..=ns - 1).text("Profile station"),
+                    );
+                } else {
+                    self.station = 0;
+                    ui.label("Profiles (rigid ring: the same all round)");
+                }
+                let ph = ui.available_height().clamp(100.0, 220.0);
+                profile_ui(ui, field, &r.nodes_x_m, self.station, ph);
+            });
+        });
+    }
+}
+
+impl eframe::App for ExplorerApp {
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        self.show(ui);
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        eframe::set_value(storage, eframe::APP_KEY, &self.to_save());
+    }
+}
