@@ -156,7 +156,10 @@ fn run_play_keep_and_export() {
     h.state_mut().timeline.angle_deg = 0.0;
     h.get_by_label("Export").click();
     h.run_steps(2);
+    h.state_mut().export.width = 640;
+    h.state_mut().export.height = 300;
     for b in [
+        "film PNG",
         "Cycle CSV",
         "Summary JSON",
         "Fields CSV",
@@ -174,6 +177,10 @@ fn run_play_keep_and_export() {
     assert!(read("fields_at_0deg.csv").starts_with("crank_deg,theta_deg,x_mm,h_um,p_MPa,cavitated"));
     assert_eq!(read("fields_at_0deg.csv").lines().count(), 1 + 41);
     assert!(read("compare.csv").contains("coarse 2000 rpm"));
+    let png = std::fs::read(dir.path().join("film.png")).unwrap_or_default();
+    assert!(png.starts_with(b"\x89PNG"), "film.png is a PNG");
+    let dim = |o: usize| u32::from_be_bytes([png[o], png[o + 1], png[o + 2], png[o + 3]]);
+    assert_eq!((dim(16), dim(20)), (640, 300), "at the chosen size");
     let svg = read("film.svg");
     assert!(
         svg.starts_with("<svg") && svg.contains("h_min (µm)") && svg.contains("crank angle φ (°)")

@@ -364,7 +364,11 @@ impl Compare {
                 .color(Color32::from_rgb(214, 39, 40))
                 .width(0.6)
                 .stack_on(&[&visc]);
+            let n_bars = names.len() as f64;
             Plot::new("loss_bars")
+                .include_x(-0.7)
+                .include_x(n_bars - 0.3)
+                .include_y(0.0)
                 .height(ui.available_height().clamp(120.0, 260.0))
                 .legend(Legend::default())
                 .y_axis_label("mean P_f (W)")
@@ -437,6 +441,9 @@ impl Compare {
                 .iter()
                 .map(|(v, s)| [*v, (metric.get)(s)])
                 .collect();
+            if self.sweep.points.is_empty() {
+                ui.weak("No sweep yet: pick a key and values, then Run sweep.");
+            }
             Plot::new("sweep_plot")
                 .height(ui.available_height().clamp(120.0, 260.0))
                 .x_axis_label(self.sweep.key.as_str())

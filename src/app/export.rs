@@ -1,8 +1,8 @@
 //! Export: the cycle CSV, the fields at the current angle, the summary
 //! JSON, the compare table, and each cycle plot as SVG (written from the
-//! plotted series, [`super::svg`]) or PNG. PNG: the plot's rectangle of an
-//! egui screenshot (`ViewportCommand::Screenshot`) of the cycle tab,
-//! resampled to the chosen size. Every file is written atomically
+//! plotted series, [`super::svg`]) or PNG (that SVG rasterised at the chosen
+//! size by [`crate::figures::raster`], resvg with the embedded DejaVu Sans,
+//! so it needs no window and is the same headless). Every file is written atomically
 //! ([`crate::output::write_atomic`]); a failed write says why.
 
 use super::plot_spec::PlotSpec;
@@ -198,7 +198,7 @@ impl ExportState {
                     }
                     if ui
                         .button(format!("{} PNG", s.id))
-                        .on_hover_text("screenshot of the plot, resampled to the size")
+                        .on_hover_text("the SVG figure rasterised at the chosen size")
                         .clicked()
                     {
                         act = ExportAction::Png(s.id);
@@ -212,47 +212,4 @@ impl ExportState {
         }
         act
     }
-}
-
-/// Crops a screenshot to `rect` (points), resamples it to `w` × `h` and
-/// encodes it as PNG.
-pub fn png_from_screenshot(
-    img: &egui::ColorImage,
-    rect: egui::Rect,
-    pixels_per_point: f32,
-    w: u32,
-    h: u32,
-) -> Result<Vec<u8>, String> {
-    let [iw, ih] = img.size;
-    let x0 = ((rect.left() * pixels_per_point).max(0.0) as usize).min(iw);
-    let y0 = ((rect.top() * pixels_per_point).max(0.0) as usize).min(ih);
-    let x1 = ((rect.right() * pixels_per_point) as usize).clamp(x0, iw);
-    let y1 = ((rect.bottom() * pixels_per_point) as usize).clamp(y0, ih);
-    if x1 <= x0 || y1 <= y0 {
-        return Err("the plot is not on screen".into());
-    }
-    let mut buf = image::RgbaImage::new((x1 - x0) as u32, (y1 - y0) as u32);
-    for y in y0..y1 {
-        for x in x0..x1 {
-            let c = img.pixels[y * iw + x];
-            buf.put_pixel(
-                (x - x0) as u32,
-                (y - y0) as u32,
-                image::Rgba(c.to_srgba_unmultiplied()),
-            );
-        }
-    }
-    let out = image::imageops::resize(
-        &buf,
-        w.max(1),
-        h.max(1),
-        image::imageops::FilterType::Triangle,
-    );
-    let mut bytes = Vec::new();
-    out.write_to(
-        &mut std::io::Cursor::new(&mut bytes),
-        image::ImageFormat::Png,
-    )
-    .map_err(|e| format!("PNG encoding failed: {e}"))?;
-    Ok(bytes)
 }

@@ -152,7 +152,7 @@ pub fn schematic_ui(
     painter.text(
         rect.right_bottom() - Vec2::new(6.0, 4.0),
         Align2::RIGHT_BOTTOM,
-        "top ring (black) drawn 2× its height; chamber: blue low, orange high pressure",
+        "ring (black) drawn 2× high; chamber colour: pressure",
         FontId::proportional(10.0),
         ui.visuals().weak_text_color(),
     );

@@ -13,11 +13,9 @@ use super::presets::{list_presets, PresetEntry};
 use super::runner::{JobKind, RunMsg, Runner};
 use super::timeline::Timeline;
 use crate::model::{CycleResult, Frame, Params};
-use egui::{Color32, Rect, RichText, Vec2};
+use egui::{Color32, RichText, Vec2};
 use serde::{Deserialize, Serialize};
-use std::collections::BTreeMap;
 use std::path::PathBuf;
-use std::sync::mpsc::{channel, Receiver, Sender};
 use std::sync::Arc;
 
 /// The tabs of the central area.
@@ -141,13 +139,6 @@ pub struct ExplorerApp {
     ran_revision: u64,
     changed_at: Option<f64>,
     modes_cache: Option<(u64, Result<ModesData, String>)>,
-    plot_rects: BTreeMap<&'static str, Rect>,
-    png_request: Option<(&'static str, u8)>,
-    shots: (
-        Sender<Arc<egui::ColorImage>>,
-        Receiver<Arc<egui::ColorImage>>,
-    ),
-    png_waiting: Option<&'static str>,
     /// Start a run on the first frame (the desktop app; not the tests).
     pub run_on_start: bool,
 }
@@ -200,10 +191,6 @@ impl ExplorerApp {
             ran_revision: 0,
             changed_at: None,
             modes_cache: None,
-            plot_rects: BTreeMap::new(),
-            png_request: None,
-            shots: channel(),
-            png_waiting: None,
             run_on_start: false,
         }
     }
@@ -558,7 +545,7 @@ impl ExplorerApp {
         self.modes_cache.as_ref().map(|(_, d)| d)
     }
 
-    fn do_export(&mut self, act: ExportAction, ctx: &egui::Context) {
+    fn do_export(&mut self, act: ExportAction) {
         let dir = PathBuf::from(&self.export.dir);
         let Some(run) = self.result.clone() else {
             return self.say("nothing to export: run first", true);
@@ -596,10 +583,13 @@ impl ExplorerApp {
                 }
             }
             ExportAction::Png(id) => {
-                self.tab = Tab::Cycle;
-                self.png_request = Some((id, 2));
-                ctx.request_repaint();
-                return;
+                if let Some(s) = specs.iter().find(|s| s.id == *id) {
+                    let svg = super::svg::plot_svg(s, w, h, Some(angle));
+                    match crate::figures::raster::svg_to_png(&svg, 1.0) {
+                        Ok(png) => files.push((format!("{id}.png"), png)),
+                        Err(e) => return self.say(format!("{id}.png: {e}"), true),
+                    }
+                }
             }
             ExportAction::All => {
                 files.push((
@@ -645,46 +635,6 @@ impl ExplorerApp {
         self.say(msg, false);
     }
 
-    fn handle_png(&mut self, ctx: &egui::Context) {
-        if let Some((id, n)) = self.png_request.take() {
-            if n > 0 {
-                self.png_request = Some((id, n - 1));
-                ctx.request_repaint();
-            } else {
-                let tx = self.shots.0.clone();
-                let c2 = ctx.clone();
-                ctx.request_screenshot(move |img| {
-                    let _ = tx.send(img);
-                    c2.request_repaint();
-                });
-                self.png_waiting = Some(id);
-            }
-        }
-        while let Ok(img) = self.shots.1.try_recv() {
-            let Some(id) = self.png_waiting.take() else {
-                continue;
-            };
-            let Some(rect) = self.plot_rects.get(id).copied() else {
-                self.say(format!("{id}: the plot is not on screen"), true);
-                continue;
-            };
-            let ppp = ctx.pixels_per_point();
-            match export::png_from_screenshot(
-                &img,
-                rect,
-                ppp,
-                self.export.width,
-                self.export.height,
-            ) {
-                Ok(bytes) => {
-                    let dir = PathBuf::from(&self.export.dir);
-                    self.write_files(&dir, &[(format!("{id}.png"), bytes)]);
-                }
-                Err(e) => self.say(format!("{id}.png: {e}"), true),
-            }
-        }
-    }
-
     /// One frame of the whole app.
     pub fn show(&mut self, ui: &mut egui::Ui) {
         let ctx = ui.ctx().clone();
@@ -696,7 +646,6 @@ impl ExplorerApp {
         }
         self.poll_runner();
         self.handle_dropped(&ctx);
-        self.handle_png(&ctx);
         // auto re-run, debounced
         let now = ctx.input(|i| i.time);
         if self.editor.revision != self.ran_revision {
@@ -884,8 +833,7 @@ impl ExplorerApp {
                 let act =
                     self.export
                         .ui(ui, self.result.is_some(), &specs, self.timeline.angle_deg);
-                let ctx = ui.ctx().clone();
-                self.do_export(act, &ctx);
+                self.do_export(act);
             }
         }
     }
@@ -902,7 +850,7 @@ impl ExplorerApp {
             });
             return;
         }
-        self.plot_rects = cycle_plots_ui(ui, &specs, &mut self.timeline.angle_deg);
+        cycle_plots_ui(ui, &specs, &mut self.timeline.angle_deg);
     }
 
     /// The ring & film tab (public for snapshot tests).
@@ -975,8 +923,13 @@ impl ExplorerApp {
                 let ns = r.stations_theta_rad.len();
                 if ns > 1 {
                     self.station = self.station.min(ns - 1);
+                    let theta_deg = r
+                        .stations_theta_rad
+                        .get(self.station)
+                        .map_or(0.0, |t| t.to_degrees());
                     ui.add(
-                        egui::Slider::new(&mut self.station, 0..=ns - 1).text("Profile station"),
+                        egui::Slider::new(&mut self.station, 0..=ns - 1)
+                            .text(format!("Profile station (θ = {theta_deg:.0}°)")),
                     );
                 } else {
                     self.station = 0;

@@ -38,7 +38,7 @@ pub fn plot_svg(spec: &PlotSpec, width: u32, height: u32, cursor_deg: Option<f64
     let mut s = String::new();
     let _ = writeln!(
         s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif" font-size="12">"#
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="DejaVu Sans, sans-serif" font-size="12">"#
     );
     let _ = writeln!(s, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
     let _ = writeln!(
@@ -168,6 +168,13 @@ pub fn plot_svg(spec: &PlotSpec, width: u32, height: u32, cursor_deg: Option<f64
     );
     let mut ly = mt + 22.0;
     let lx = ml + pw - 170.0;
+    let _ = writeln!(
+        s,
+        r##"<rect x="{}" y="{}" width="164" height="{}" fill="white" fill-opacity="0.85" stroke="#cccccc"/>"##,
+        fmt(lx - 6.0),
+        fmt(ly + 2.0),
+        fmt(16.0 * spec.series.len() as f64 + 4.0)
+    );
     for ser in &spec.series {
         let _ = writeln!(
             s,

@@ -143,6 +143,8 @@ pub struct ReynoldsSolver {
     x: Vec<f64>,
     /// Interval lengths x_{i+1} − x_i (m).
     dxh: Vec<f64>,
+    /// 1 / (x_{i+1} − x_i) (1/m).
+    inv_dxh: Vec<f64>,
     /// Control-volume (trapezoid) weights (m).
     wgt: Vec<f64>,
     p: Vec<f64>,
@@ -163,6 +165,9 @@ pub struct ReynoldsSolver {
     new_active: Vec<bool>,
     cprime: Vec<f64>,
     dprime: Vec<f64>,
+    /// 1/m of the last Thomas elimination (reused by the sensitivity solve,
+    /// which has the same matrix and active set).
+    minv: Vec<f64>,
     sens: Vec<f64>,
     film_fraction: Vec<f64>,
     have_pressure: bool,
@@ -236,6 +241,7 @@ impl ReynoldsSolver {
         Self {
             n,
             x,
+            inv_dxh: dxh.iter().map(|d| 1.0 / d).collect(),
             dxh,
             wgt,
             p: vec![0.0; n],
@@ -256,6 +262,7 @@ impl ReynoldsSolver {
             new_active: vec![false; n],
             cprime: vec![0.0; n],
             dprime: vec![0.0; n],
+            minv: vec![1.0; n],
             sens: vec![0.0; n],
             film_fraction: vec![1.0; n],
             have_pressure: false,
@@ -464,12 +471,15 @@ impl ReynoldsSolver {
             let rho = 0.5 * (self.rho[i] + self.rho[i + 1]);
             let eta = 0.5 * (self.eta[i] + self.eta[i + 1]);
             // Conductance of the interval: k / (x_{i+1} − x_i).
-            let k = rho * hm * hm * hm / (12.0 * eta) / self.dxh[i];
+            let (half_inv_rho, inv_eta) = (0.5 / rho, 1.0 / eta);
+            let k = rho * hm * hm * hm * (1.0 / 12.0) * inv_eta * self.inv_dxh[i];
             self.k_half[i] = k;
             self.rhoh_half[i] = rho * hm;
             if newton {
-                self.k_left[i] = k * (0.5 * self.drho[i] / rho - 0.5 * self.deta[i] / eta);
-                self.k_right[i] = k * (0.5 * self.drho[i + 1] / rho - 0.5 * self.deta[i + 1] / eta);
+                let half_inv_eta = 0.5 * inv_eta;
+                self.k_left[i] = k * (self.drho[i] * half_inv_rho - self.deta[i] * half_inv_eta);
+                self.k_right[i] =
+                    k * (self.drho[i + 1] * half_inv_rho - self.deta[i + 1] * half_inv_eta);
             }
         }
         let u2 = 0.5 * prob.sliding_m_s;
@@ -558,9 +568,10 @@ impl ReynoldsSolver {
             } else {
                 (self.lower[i], self.diag[i], self.upper[i], self.rhs[i])
             };
-            let m = b - a * self.cprime[i - 1];
-            self.cprime[i] = c / m;
-            self.dprime[i] = (d - a * self.dprime[i - 1]) / m;
+            let minv = 1.0 / (b - a * self.cprime[i - 1]);
+            self.minv[i] = minv;
+            self.cprime[i] = c * minv;
+            self.dprime[i] = (d - a * self.dprime[i - 1]) * minv;
         }
         self.p[n - 1] = self.dprime[n - 1];
         for i in (0..n - 1).rev() {
@@ -588,18 +599,16 @@ impl ReynoldsSolver {
         }
         rhs_s[0] = 0.0;
         rhs_s[n - 1] = 0.0;
-        // Solve L s = rhs_s with s = 0 on the Dirichlet rows.
-        self.cprime[0] = 0.0;
+        // Solve L s = rhs_s with s = 0 on the Dirichlet rows, reusing the
+        // elimination (cprime, 1/m) of the last pressure solve: same matrix,
+        // same active set.
         self.dprime[0] = 0.0;
         for i in 1..n {
-            let (a, b, c, d) = if i == n - 1 || self.active[i] {
-                (0.0, 1.0, 0.0, 0.0)
+            self.dprime[i] = if i == n - 1 || self.active[i] {
+                0.0
             } else {
-                (self.lower[i], self.diag[i], self.upper[i], rhs_s[i])
+                (rhs_s[i] - self.lower[i] * self.dprime[i - 1]) * self.minv[i]
             };
-            let m = b - a * self.cprime[i - 1];
-            self.cprime[i] = c / m;
-            self.dprime[i] = (d - a * self.dprime[i - 1]) / m;
         }
         self.sens[n - 1] = self.dprime[n - 1];
         for i in (0..n - 1).rev() {
@@ -639,20 +648,17 @@ impl ReynoldsSolver {
         if u != 0.0 {
             // Flow runs towards +x for U > 0: each cavitated zone ruptures at
             // its upstream end.
-            let order: Vec<usize> = if u > 0.0 {
-                (0..n).collect()
-            } else {
-                (0..n).rev().collect()
-            };
+            let order = |k: usize| if u > 0.0 { k } else { n - 1 - k };
             let mut h_rup: Option<f64> = None;
-            for (k, &i) in order.iter().enumerate() {
+            for k in 0..n {
+                let i = order(k);
                 if self.active[i] {
                     let hr = match h_rup {
                         Some(v) => v,
                         None => {
                             let v = if k >= 1 {
-                                let g = if k >= 2 { Some(order[k - 2]) } else { None };
-                                self.rupture_film(h, g, order[k - 1], i, p_c)
+                                let g = if k >= 2 { Some(order(k - 2)) } else { None };
+                                self.rupture_film(h, g, order(k - 1), i, p_c)
                             } else {
                                 h[i]
                             };
