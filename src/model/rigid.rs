@@ -21,11 +21,11 @@ use super::params::Params;
 use super::step_context::StepContext;
 use crate::physics::conjunction::{Conjunction, StationLoads, StationState};
 
-/// The lagged rheology (one fixed-point update per balance evaluation) has
+/// The lagged rheology (one Newton update per balance evaluation) has
 /// settled when the pressure field changes by less than this fraction of the
-/// pressure scale; its effect on the load is then far below the balance
-/// tolerance.
-pub const RHEOLOGY_SETTLED: f64 = 1e-8;
+/// pressure scale: the load then moves by less than 1e−7 of itself, a tenth
+/// of the default balance tolerance (1e−6).
+pub const RHEOLOGY_SETTLED: f64 = 1e-7;
 
 /// Residual reported for a trial clearance at which the film pressure has
 /// no finite solution (N/m): larger than any load the ring can apply.
