@@ -76,6 +76,11 @@ pub struct Source<'a> {
 
 fn series(src: &Source<'_>, what: &str, idx: usize, get: impl Fn(&Frame) -> f64) -> Option<Series> {
     let points: Vec<[f64; 2]> = src.frames.iter().map(|f| [f.crank_deg, get(f)]).collect();
+    // Overlays (kept runs, the streaming cycle) show only the main line of
+    // each plot, so the components of the current run stay readable.
+    if src.color.is_some() && idx > 0 {
+        return None;
+    }
     if !points.iter().any(|p| p[1].is_finite()) {
         return None;
     }
