@@ -272,3 +272,63 @@ fn importing_a_pressure_trace_switches_to_it() {
         "a bad trace is marked and not run"
     );
 }
+
+#[test]
+fn a_sweep_runs_each_value_on_the_runner_thread() {
+    let mut app = coarse_app();
+    app.compare.sweep.key = "engine.speed_rpm".into();
+    app.compare.sweep.values_text = "1500, 3000".into();
+    app.tab = Tab::Compare;
+    let mut h = window(app);
+    h.run_steps(2);
+    h.get_by_label("Run sweep").click();
+    h.step();
+    assert!(h.state().runner.is_running());
+    wait_for_run(&mut h);
+    let pts: Vec<(f64, f64)> = h
+        .state()
+        .compare
+        .sweep
+        .points
+        .iter()
+        .map(|(v, s)| (*v, s.speed_rpm))
+        .collect();
+    assert_eq!(pts, vec![(1500.0, 1500.0), (3000.0, 3000.0)]);
+    assert!(
+        h.state().status.text.starts_with("sweep done"),
+        "{}",
+        h.state().status.text
+    );
+    // A bad value in the list is refused before anything runs.
+    h.state_mut().compare.sweep.values_text = "1500, 50".into();
+    h.get_by_label("Run sweep").click();
+    h.run_steps(2);
+    assert!(!h.state().runner.is_running());
+    let err = h.state().compare.sweep.error.clone().unwrap_or_default();
+    assert!(err.contains("engine.speed_rpm = 50"), "{err}");
+}
+
+#[test]
+fn auto_rerun_starts_after_a_pause_in_editing() {
+    let mut h = window(coarse_app());
+    h.run_steps(2);
+    h.state_mut().auto_run = true;
+    h.get_by_role_and_label(Role::TextInput, "Speed")
+        .set_text_value_accesskit("2500");
+    h.step();
+    assert!(!h.state().runner.is_running(), "debounced: not at once");
+    let mut started = false;
+    for _ in 0..120 {
+        h.step();
+        if h.state().runner.is_running() || h.state().result.is_some() {
+            started = true;
+            break;
+        }
+    }
+    assert!(started, "auto re-run started after the pause");
+    wait_for_run(&mut h);
+    assert_eq!(
+        h.state().result.as_ref().map(|r| r.params.engine.speed_rpm),
+        Some(2500.0)
+    );
+}

@@ -137,6 +137,7 @@ pub struct ExplorerApp {
     pub status: Status,
     pending: Option<Pending>,
     ran_revision: u64,
+    seen_revision: u64,
     changed_at: Option<f64>,
     modes_cache: Option<(u64, Result<ModesData, String>)>,
     /// Start a run on the first frame (the desktop app; not the tests).
@@ -189,6 +190,7 @@ impl ExplorerApp {
             status: Status::default(),
             pending: None,
             ran_revision: 0,
+            seen_revision: 0,
             changed_at: None,
             modes_cache: None,
             run_on_start: false,
@@ -635,6 +637,27 @@ impl ExplorerApp {
         self.say(msg, false);
     }
 
+    /// Auto re-run: a valid change starts a run once no edit came for 0.6 s.
+    fn auto_rerun(&mut self, ctx: &egui::Context) {
+        // auto re-run, debounced
+        let now = ctx.input(|i| i.time);
+        if self.editor.revision != self.seen_revision {
+            // every edit restarts the debounce interval
+            self.seen_revision = self.editor.revision;
+            self.changed_at = Some(now);
+        }
+        let due = self.editor.revision != self.ran_revision
+            && self.auto_run
+            && self.editor.params().is_some();
+        match self.changed_at {
+            Some(t) if due && now - t > 0.6 => {
+                self.start_run(Some(ctx.clone()));
+            }
+            Some(_) if due => ctx.request_repaint_after(std::time::Duration::from_millis(120)),
+            _ => {}
+        }
+    }
+
     /// One frame of the whole app.
     pub fn show(&mut self, ui: &mut egui::Ui) {
         let ctx = ui.ctx().clone();
@@ -646,22 +669,6 @@ impl ExplorerApp {
         }
         self.poll_runner();
         self.handle_dropped(&ctx);
-        // auto re-run, debounced
-        let now = ctx.input(|i| i.time);
-        if self.editor.revision != self.ran_revision {
-            if self.changed_at.is_none() {
-                self.changed_at = Some(now);
-            }
-            if self.auto_run && self.editor.params().is_some() {
-                if let Some(t) = self.changed_at {
-                    if now - t > 0.6 {
-                        self.start_run(Some(ctx.clone()));
-                    } else {
-                        ctx.request_repaint_after(std::time::Duration::from_millis(120));
-                    }
-                }
-            }
-        }
         let dt = ctx.input(|i| i.stable_dt as f64);
         if self.timeline.advance(dt) {
             ctx.request_repaint();
@@ -701,6 +708,7 @@ impl ExplorerApp {
             ui.separator();
             self.tab_ui(ui);
         });
+        self.auto_rerun(&ctx);
     }
 
     fn toolbar_ui(&mut self, ui: &mut egui::Ui) {
