@@ -153,7 +153,7 @@ impl CycleStepper {
                 crank_deg: -360.0,
                 reason: e.to_string(),
             };
-            let net = GasNetwork::new(params.gas.clone()).map_err(gas_err)?;
+            let net = GasNetwork::new(params.gas).map_err(gas_err)?;
             let state = net
                 .initial_state(
                     params.chamber_pressure.at(-360.0),
@@ -309,7 +309,7 @@ impl CycleStepper {
                     crank_deg,
                     reason: e.to_string(),
                 })?;
-            g.state = out.state.clone();
+            g.state = out.state;
             let [p1, p2, p3] = g.state.pressure_pa;
             bc = Boundary {
                 p_top_pa: p1,
