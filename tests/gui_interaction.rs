@@ -332,3 +332,50 @@ fn auto_rerun_starts_after_a_pause_in_editing() {
         Some(2500.0)
     );
 }
+
+#[test]
+fn plots_hide_what_a_model_does_not_compute() {
+    use ringlab::app::plot_spec::{cycle_specs, Source};
+    use ringlab::model::Frame;
+    let frames: Vec<Frame> = (0..8)
+        .map(|i| {
+            let mut f = Frame::empty(-360.0 + 90.0 * i as f64);
+            f.h_min_m = 1e-6;
+            f.p_chamber_pa = 1e5;
+            f
+        })
+        .collect();
+    let src = |frames| Source {
+        name: "",
+        frames,
+        dashed: false,
+        color: None,
+    };
+    let ids = |specs: &[ringlab::app::plot_spec::PlotSpec]| -> Vec<&str> {
+        specs
+            .iter()
+            .filter(|s| !s.series.is_empty())
+            .map(|s| s.id)
+            .collect()
+    };
+    let rigid = cycle_specs(&[src(&frames)], 0.4);
+    assert_eq!(ids(&rigid), vec!["film", "pressure"], "NaN columns hidden");
+    assert_eq!(rigid[0].bands.len(), 2, "λ = 1 and λ = 3 bands");
+    assert_eq!(
+        (rigid[0].bands[0].hi, rigid[0].bands[1].hi),
+        (0.4, 1.2000000000000002)
+    );
+    let mut gas = frames.clone();
+    for f in &mut gas {
+        f.p_behind_ring_pa = 2e5;
+        f.power_gas_w = 3.0;
+        f.ring_strain_energy_j = 1e-4;
+    }
+    let bb = cycle_specs(&[src(&gas)], 0.4);
+    assert_eq!(ids(&bb), vec!["film", "pressure", "blowby", "strain"]);
+    let p = bb
+        .iter()
+        .find(|s| s.id == "pressure")
+        .map(|s| s.title.as_str());
+    assert_eq!(p, Some("Gas pressures"));
+}

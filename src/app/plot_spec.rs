@@ -150,6 +150,14 @@ pub fn cycle_specs(sources: &[Source<'_>], sigma_um: f64) -> Vec<PlotSpec> {
         series: Vec::new(),
         bands: Vec::new(),
     };
+    let mut gas = PlotSpec {
+        id: "blowby",
+        title: "Blow-by and gas power loss".into(),
+        x_label: CRANK_LABEL.into(),
+        y_label: "blow-by to crankcase (mg/s), gas power (W)".into(),
+        series: Vec::new(),
+        bands: Vec::new(),
+    };
     let mut strain = PlotSpec {
         id: "strain",
         title: "Ring strain energy".into(),
@@ -182,11 +190,32 @@ pub fn cycle_specs(sources: &[Source<'_>], sigma_um: f64) -> Vec<PlotSpec> {
         pressure
             .series
             .extend(series(src, "chamber", 0, |f| f.p_chamber_pa / 1e5));
+        pressure
+            .series
+            .extend(series(src, "top land", 1, |f| f.p_topland_pa / 1e5));
+        pressure
+            .series
+            .extend(series(src, "behind ring", 2, |f| f.p_behind_ring_pa / 1e5));
+        pressure
+            .series
+            .extend(series(src, "second land", 3, |f| f.p_second_land_pa / 1e5));
+        gas.series
+            .extend(series(src, "gas power", 0, |f| f.power_gas_w));
+        gas.series
+            .extend(series(src, "blow-by", 1, |f| f.mdot_kg_s[4] * 1e6));
         strain.series.extend(series(src, "strain energy", 0, |f| {
             f.ring_strain_energy_j * 1e3
         }));
     }
+    pressure.title = if pressure.series.len() > 1 {
+        "Gas pressures".into()
+    } else {
+        pressure.title
+    };
     let mut out = vec![film, friction, power, pressure];
+    if !gas.series.is_empty() {
+        out.push(gas);
+    }
     if !strain.series.is_empty() {
         out.push(strain);
     }
