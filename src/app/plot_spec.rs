@@ -222,27 +222,9 @@ pub fn cycle_specs(sources: &[Source<'_>], sigma_um: f64) -> Vec<PlotSpec> {
     out
 }
 
-/// Nice tick positions covering [lo, hi] (about `n` of them).
-pub fn nice_ticks(lo: f64, hi: f64, n: usize) -> Vec<f64> {
-    if !(lo.is_finite() && hi.is_finite()) || hi <= lo {
-        return vec![lo];
-    }
-    let raw = (hi - lo) / n.max(1) as f64;
-    let mag = 10f64.powf(raw.log10().floor());
-    let step = [1.0, 2.0, 2.5, 5.0, 10.0]
-        .iter()
-        .map(|m| m * mag)
-        .find(|s| *s >= raw)
-        .unwrap_or(10.0 * mag);
-    let first = (lo / step).ceil() * step;
-    let mut out = Vec::new();
-    let mut v = first;
-    while v <= hi + 1e-9 * step {
-        out.push(if v.abs() < 1e-12 * step { 0.0 } else { v });
-        v += step;
-    }
-    out
-}
+/// Nice tick positions covering [lo, hi] (about `n` of them): the same
+/// rule as the command line's figures.
+pub use crate::figures::chart::ticks as nice_ticks;
 
 /// y range of a spec (over series and bands), padded.
 pub fn y_range(spec: &PlotSpec) -> (f64, f64) {
