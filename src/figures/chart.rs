@@ -152,6 +152,32 @@ fn y_range(values: impl Iterator<Item = f64>, from_zero: bool) -> (f64, f64) {
     )
 }
 
+/// Vertical pixel of value `y` on an axis spanning [ya, yb].
+fn y_px(y: f64, ya: f64, yb: f64) -> f64 {
+    H - BOTTOM - (y - ya) / (yb - ya) * (H - BOTTOM - TOP)
+}
+
+/// Horizontal grid lines and labels of the y axis [ya, yb].
+fn y_grid(s: &mut String, ya: f64, yb: f64) {
+    for t in ticks(ya, yb, 6) {
+        let y = y_px(t, ya, yb);
+        let _ = write!(
+            s,
+            r##"<line x1="{1}" y1="{0}" x2="{2}" y2="{0}" stroke="#ddd"/>"##,
+            y,
+            LEFT,
+            W - RIGHT
+        );
+        let _ = write!(
+            s,
+            r#"<text x="{}" y="{}" text-anchor="end">{}</text>"#,
+            LEFT - 6.0,
+            y + 5.0,
+            fmt_tick(t)
+        );
+    }
+}
+
 /// A line chart; `x_range` fixes the x axis (e.g. −360…360°), `vlines`
 /// draws dashed markers (e.g. the TDCs) and `hbands` labelled horizontal
 /// reference lines (e.g. λ = 1, 3).
@@ -174,7 +200,7 @@ pub fn line_chart(
         false,
     );
     let px = |x: f64| LEFT + (x - xa) / (xb - xa) * (W - LEFT - RIGHT);
-    let py = |y: f64| H - BOTTOM - (y - ya) / (yb - ya) * (H - BOTTOM - TOP);
+    let py = |y: f64| y_px(y, ya, yb);
     for t in ticks(xa, xb, 8) {
         let _ = write!(
             s,
@@ -191,22 +217,7 @@ pub fn line_chart(
             fmt_tick(t)
         );
     }
-    for t in ticks(ya, yb, 6) {
-        let _ = write!(
-            s,
-            r##"<line x1="{1}" y1="{0}" x2="{2}" y2="{0}" stroke="#ddd"/>"##,
-            py(t),
-            LEFT,
-            W - RIGHT
-        );
-        let _ = write!(
-            s,
-            r#"<text x="{}" y="{}" text-anchor="end">{}</text>"#,
-            LEFT - 6.0,
-            py(t) + 5.0,
-            fmt_tick(t)
-        );
-    }
+    y_grid(&mut s, ya, yb);
     for (v, label) in hlines {
         let _ = write!(
             s,
@@ -266,23 +277,8 @@ pub fn bar_chart(
     axes(&mut s, x_label, y_label);
     let (_, yb) = y_range(groups.iter().flat_map(|g| g.values.iter().copied()), true);
     let ya = 0.0;
-    let py = |y: f64| H - BOTTOM - (y - ya) / (yb - ya) * (H - BOTTOM - TOP);
-    for t in ticks(ya, yb, 6) {
-        let _ = write!(
-            s,
-            r##"<line x1="{1}" y1="{0}" x2="{2}" y2="{0}" stroke="#ddd"/>"##,
-            py(t),
-            LEFT,
-            W - RIGHT
-        );
-        let _ = write!(
-            s,
-            r#"<text x="{}" y="{}" text-anchor="end">{}</text>"#,
-            LEFT - 6.0,
-            py(t) + 5.0,
-            fmt_tick(t)
-        );
-    }
+    let py = |y: f64| y_px(y, ya, yb);
+    y_grid(&mut s, ya, yb);
     let n_g = groups.len().max(1) as f64;
     let n_s = series_labels.len().max(1) as f64;
     let gw = (W - LEFT - RIGHT) / n_g;

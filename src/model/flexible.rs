@@ -31,6 +31,7 @@ use super::frame::{FieldFrame, Frame};
 use super::history::History;
 use super::params::Params;
 use super::rigid::{Boundary, INITIAL_CLEARANCE_M};
+use super::ring_constants::RingConstants;
 use super::step_context::StepContext;
 use crate::physics::conjunction::{Conjunction, StationLoads, StationState};
 use crate::physics::ring::{
@@ -75,14 +76,7 @@ pub struct FlexibleRing {
     trib: Vec<f64>,
     total_len: f64,
     history: History,
-    b_m: f64,
-    p_e: f64,
-    m_per_len: f64,
-    p_cav: f64,
-    piezo: bool,
-    tol: f64,
-    sigma: f64,
-    circ: f64,
+    rc: RingConstants,
     u: Vec<f64>,
     u_old: Vec<f64>,
     udot_old: Vec<f64>,
@@ -132,14 +126,7 @@ impl FlexibleRing {
             trib,
             total_len,
             history: History::default(),
-            b_m: p.ring.face_width_m,
-            p_e: p.ring.elastic_pressure_pa,
-            m_per_len: p.ring.mass_per_length_kg_m(),
-            p_cav: p.cavitation_pressure_pa,
-            piezo: p.piezo_viscous,
-            tol: p.numerics.balance_tol,
-            sigma: p.sigma_m,
-            circ: p.circumference_m(),
+            rc: RingConstants::new(p),
             u: vec![0.0; n],
             u_old: vec![0.0; n],
             udot_old: vec![0.0; n],
@@ -200,7 +187,7 @@ impl FlexibleRing {
         }
         let dt = ctx.dt_s;
         let rates = self.history.rates(dt);
-        let applied = (self.p_e + bc.p_back_pa) * self.b_m;
+        let applied = self.rc.applied_n_per_m(bc.p_back_pa);
         let mut h = self.history.predict().unwrap_or(INITIAL_CLEARANCE_M);
         self.modal
             .radial_displacement_into(&self.state, &mut self.u_old)
@@ -241,9 +228,9 @@ impl FlexibleRing {
                     sliding_m_s: ctx.sliding_m_s,
                     p_top_pa: bc.p_top_pa,
                     p_bot_pa: bc.p_bot_pa,
-                    p_cav_pa: self.p_cav,
+                    p_cav_pa: self.rc.p_cav,
                     rheology: ctx.rheology,
-                    piezo: self.piezo,
+                    piezo: self.rc.piezo,
                     // Lagged rheology (one Newton update per coupling
                     // iteration); converged at every evaluation should the
                     // coupling linger (an active-set flip-flop between lagged
@@ -292,8 +279,8 @@ impl FlexibleRing {
                 total += self.trib[j] * w;
                 settled &= l.film.rheology_change < 1e-6;
             }
-            r += self.m_per_len * self.total_len * rates.acceleration(h);
-            dr += self.m_per_len * self.total_len * rates.c;
+            r += self.rc.m_per_len * self.total_len * rates.acceleration(h);
+            dr += self.rc.m_per_len * self.total_len * rates.c;
             let scale = self.total_len * applied.abs().max(total / self.total_len);
             let dh = if dr > 0.0 { -r / dr } else { 0.0 };
             // Keep the smallest clearance positive: it may shrink at most 5×
@@ -344,7 +331,7 @@ impl FlexibleRing {
             // The joint iteration converges linearly; the global balance is
             // held to a tenth of the coupling tolerance (or the preset's
             // balance tolerance, if looser).
-            let balanced = r.abs() <= self.tol.max(0.1 * COUPLING_TOL) * scale;
+            let balanced = r.abs() <= self.rc.tol.max(0.1 * COUPLING_TOL) * scale;
             last_reason = format!(
                 "after {it} iterations: balance residual {:.2e} of the load, load change {:.2e}, deflection change {:.2e}",
                 r.abs() / scale,
@@ -391,7 +378,7 @@ impl FlexibleRing {
             self.delta[j] = -(self.u[j] - ubar);
             let mut l = self.loads[j];
             self.stations[j].friction(&self.states[j], &mut l);
-            let w = self.trib[j] * self.circ / self.total_len;
+            let w = self.trib[j] * self.rc.circ / self.total_len;
             sums.w_hydro += w * l.w_hydro;
             sums.w_asperity += w * l.w_asperity;
             sums.friction_viscous += w * l.friction_viscous;
@@ -404,10 +391,10 @@ impl FlexibleRing {
         }
         frame.h_m_m = h;
         frame.h_min_m = h_min;
-        frame.lambda_min = h_min / self.sigma;
+        frame.lambda_min = h_min / self.rc.sigma;
         frame.w_hydro_n = sums.w_hydro;
         frame.w_asperity_n = sums.w_asperity;
-        frame.load_applied_n = applied * self.circ;
+        frame.load_applied_n = applied * self.rc.circ;
         frame.friction_viscous_n = sums.friction_viscous;
         frame.friction_boundary_n = sums.friction_boundary;
         frame.p_max_film_pa = sums.film.p_max_pa;

@@ -9,6 +9,7 @@ pub mod frame;
 pub mod history;
 pub mod params;
 pub mod rigid;
+pub mod ring_constants;
 pub mod step_context;
 pub mod stepper;
 pub mod summary;

@@ -18,6 +18,7 @@ use super::error::SolveError;
 use super::frame::Frame;
 use super::history::History;
 use super::params::Params;
+use super::ring_constants::RingConstants;
 use super::step_context::StepContext;
 use crate::physics::conjunction::{Conjunction, StationLoads, StationState};
 
@@ -50,14 +51,7 @@ pub struct Boundary {
 pub struct RigidRing {
     conj: Conjunction,
     history: History,
-    b_m: f64,
-    p_e: f64,
-    m_per_len: f64,
-    p_cav: f64,
-    piezo: bool,
-    tol: f64,
-    sigma: f64,
-    circ: f64,
+    rc: RingConstants,
 }
 
 impl RigidRing {
@@ -73,14 +67,7 @@ impl RigidRing {
         Self {
             conj,
             history: History::default(),
-            b_m: p.ring.face_width_m,
-            p_e: p.ring.elastic_pressure_pa,
-            m_per_len: p.ring.mass_per_length_kg_m(),
-            p_cav: p.cavitation_pressure_pa,
-            piezo: p.piezo_viscous,
-            tol: p.numerics.balance_tol,
-            sigma: p.sigma_m,
-            circ: p.circumference_m(),
+            rc: RingConstants::new(p),
         }
     }
 
@@ -108,12 +95,12 @@ impl RigidRing {
             self.history.push(INITIAL_CLEARANCE_M);
         }
         let rates = self.history.rates(ctx.dt_s);
-        let applied = (self.p_e + bc.p_back_pa) * self.b_m;
+        let applied = self.rc.applied_n_per_m(bc.p_back_pa);
         let h0 = self.history.predict().unwrap_or(INITIAL_CLEARANCE_M);
         let mut last: Option<(StationLoads, StationState)> = None;
         let mut last_err: Option<crate::physics::reynolds::FilmError> = None;
         let conj = &mut self.conj;
-        let (m, piezo, p_cav, tol) = (self.m_per_len, self.piezo, self.p_cav, self.tol);
+        let (m, piezo, p_cav, tol) = (self.rc.m_per_len, self.rc.piezo, self.rc.p_cav, self.rc.tol);
         let mut used = 0;
         // First with the lagged rheology (fast); should the bracket collapse
         // (the lag makes the residual depend on the iteration history), again
@@ -192,10 +179,10 @@ impl RigidRing {
         })?;
         self.conj.friction(&st, &mut loads);
         self.history.push(root.h);
-        let c = self.circ;
+        let c = self.rc.circ;
         frame.h_m_m = root.h;
         frame.h_min_m = loads.h_min_m;
-        frame.lambda_min = loads.h_min_m / self.sigma;
+        frame.lambda_min = loads.h_min_m / self.rc.sigma;
         frame.w_hydro_n = loads.w_hydro * c;
         frame.w_asperity_n = loads.w_asperity * c;
         frame.load_applied_n = applied * c;
