@@ -6,7 +6,8 @@
 //!
 //! One file per view: [`params_panel`], [`runner`], [`cycle_plots`],
 //! [`timeline`], [`schematic`], [`polar`], [`fields`], [`modes`],
-//! [`compare`], [`export`]; [`state`] holds the app and its layout.
+//! [`compare`], [`export`], [`ring3d`] (the 3D ring, wgpu); [`state`] holds
+//! the app and its layout.
 
 pub mod colormap;
 pub mod compare;
@@ -18,6 +19,7 @@ pub mod params_panel;
 pub mod plot_spec;
 pub mod polar;
 pub mod presets;
+pub mod ring3d;
 pub mod runner;
 pub mod schematic;
 pub mod state;
@@ -39,6 +41,6 @@ pub fn run_native() -> eframe::Result<()> {
     eframe::run_native(
         "ringlab",
         options,
-        Box::new(|cc| Ok(Box::new(ExplorerApp::from_storage(cc.storage)))),
+        Box::new(|cc| Ok(Box::new(ExplorerApp::from_storage(cc.storage).with_3d(cc)))),
     )
 }

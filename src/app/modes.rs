@@ -66,6 +66,8 @@ pub struct ModesView {
     pub animate: bool,
     /// Drawn amplitude (fraction of the radius).
     pub amplitude: f64,
+    /// A mode the user asked to see in the 3D view (taken by the app).
+    pub to_3d: Option<usize>,
 }
 
 impl Default for ModesView {
@@ -74,6 +76,7 @@ impl Default for ModesView {
             selected: 3,
             animate: true,
             amplitude: 0.15,
+            to_3d: None,
         }
     }
 }
@@ -118,6 +121,13 @@ impl ModesView {
             ui.horizontal(|ui| {
                 ui.checkbox(&mut self.animate, "Animate");
                 ui.add(egui::Slider::new(&mut self.amplitude, 0.02..=0.4).text("Shape amplitude"));
+                if ui
+                    .button("Animate in 3D")
+                    .on_hover_text("show this mode on the 3D ring (3D ring tab)")
+                    .clicked()
+                {
+                    self.to_3d = Some(self.selected);
+                }
             });
             let size = Vec2::splat(ui.available_width().min(ui.available_height()).max(150.0));
             let (resp, painter) = ui.allocate_painter(size, Sense::hover());

@@ -10,6 +10,7 @@ use super::modes::{compute_modes, ModesData, ModesView};
 use super::params_panel::{with_value, EditorSave, ParamEditor};
 use super::plot_spec::{cycle_specs, PlotSpec, Source};
 use super::presets::{list_presets, PresetEntry};
+use super::ring3d::{Ring3dData, Ring3dView};
 use super::runner::{JobKind, RunMsg, Runner};
 use super::timeline::Timeline;
 use crate::model::{CycleResult, Frame, Params};
@@ -26,6 +27,8 @@ pub enum Tab {
     Cycle,
     /// Schematic, ring deflection, film and pressure fields.
     RingFilm,
+    /// The 3D ring (wgpu).
+    Ring3d,
     /// Natural modes.
     Modes,
     /// Kept runs and sweeps.
@@ -35,9 +38,10 @@ pub enum Tab {
 }
 
 impl Tab {
-    const ALL: [(Tab, &'static str); 5] = [
+    const ALL: [(Tab, &'static str); 6] = [
         (Tab::Cycle, "Cycle plots"),
         (Tab::RingFilm, "Ring & film"),
+        (Tab::Ring3d, "3D ring"),
         (Tab::Modes, "Modes"),
         (Tab::Compare, "Compare"),
         (Tab::Export, "Export"),
@@ -125,6 +129,8 @@ pub struct ExplorerApp {
     pub export: ExportState,
     /// Modes tab.
     pub modes_view: ModesView,
+    /// The 3D ring tab.
+    pub ring3d: Ring3dView,
     /// Selected tab.
     pub tab: Tab,
     /// Auto re-run on change.
@@ -179,6 +185,7 @@ impl ExplorerApp {
             compare: Compare::from_save(&s.kept, s.sweep.clone()),
             export: s.export.clone(),
             modes_view: ModesView::default(),
+            ring3d: Ring3dView::default(),
             tab: s.tab,
             auto_run: s.auto_run,
             exaggeration: if s.exaggeration > 0.0 {
@@ -802,11 +809,16 @@ impl ExplorerApp {
         match self.tab {
             Tab::Cycle => self.cycle_tab(ui),
             Tab::RingFilm => self.ring_film_tab(ui),
+            Tab::Ring3d => self.ring3d_tab(ui),
             Tab::Modes => {
                 let time = ui.input(|i| i.time);
                 let animate = self.modes_view.animate;
                 let data = self.modes_data().cloned();
                 self.modes_view.ui(ui, data.as_ref(), time);
+                if let Some(i) = self.modes_view.to_3d.take() {
+                    self.ring3d.animate_mode(i);
+                    self.tab = Tab::Ring3d;
+                }
                 if animate {
                     ui.ctx().request_repaint();
                 }
@@ -859,6 +871,24 @@ impl ExplorerApp {
             return;
         }
         cycle_plots_ui(ui, &specs, &mut self.timeline.angle_deg);
+    }
+
+    /// The 3D ring tab (public for snapshot tests).
+    pub fn ring3d_tab(&mut self, ui: &mut egui::Ui) {
+        let time_s = ui.input(|i| i.time);
+        let modes = self.modes_data().cloned();
+        let data = Ring3dData {
+            run: self.result.as_ref(),
+            params: self.editor.params(),
+            modes: modes.as_ref(),
+            angle_deg: self.timeline.angle_deg,
+            time_s,
+            running: self.runner.is_running(),
+        };
+        self.ring3d.ui(ui, data, &mut self.exaggeration);
+        if self.ring3d.animating() {
+            ui.ctx().request_repaint();
+        }
     }
 
     /// The ring & film tab (public for snapshot tests).
