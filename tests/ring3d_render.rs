@@ -5,7 +5,8 @@
 //! projected screen position, and face colours that come from viridis with
 //! the hot end where the pressure is highest. The PNGs are written to
 //! target/ring3d/ (path printed). A kittest snapshot covers the whole tab
-//! (tests/snapshots/ring3d_panel.png).
+//! (tests/snapshots/ring3d_panel.png), and a harness test the Modes tab's
+//! "Animate in 3D" button and the mouse (orbit, zoom, reset).
 
 #![cfg(feature = "gui")]
 
@@ -406,4 +407,71 @@ fn ring3d_panel_snapshot() {
         );
     h.run_steps(3);
     h.snapshot("ring3d_panel");
+}
+
+#[test]
+fn modes_button_and_mouse_drive_the_3d_view() {
+    use egui::{Event, Modifiers, PointerButton, Pos2};
+    use egui_kittest::kittest::Queryable;
+    use ringlab::app::ring3d::Show;
+    use ringlab::app::Tab;
+
+    let mut app = gui_common::app_with_result();
+    app.tab = Tab::Modes;
+    app.modes_view.animate = false;
+    let mut h = gui_common::window(app);
+    h.run_steps(2);
+    h.get_by_label("Animate in 3D").click();
+    h.run_steps(2);
+    assert_eq!(h.state().tab, Tab::Ring3d);
+    assert_eq!(h.state().ring3d.show, Show::Mode);
+    assert!(!h.state().ring3d.gpu, "no renderer was installed here");
+
+    // with a renderer the view takes the mouse: a drag orbits, a scroll zooms
+    h.state_mut().ring3d.gpu = true;
+    h.state_mut().ring3d.show = Show::Run;
+    h.run_steps(2);
+    let before = h.state().ring3d.camera;
+    let at = Pos2::new(800.0, 450.0);
+    let button = |pressed| Event::PointerButton {
+        pos: at,
+        button: PointerButton::Primary,
+        pressed,
+        modifiers: Modifiers::NONE,
+    };
+    h.input_mut().events.push(Event::PointerMoved(at));
+    h.step();
+    h.input_mut().events.push(button(true));
+    h.step();
+    for k in 1..=6 {
+        let p = at + egui::vec2(12.0 * k as f32, 4.0 * k as f32);
+        h.input_mut().events.push(Event::PointerMoved(p));
+        h.step();
+    }
+    h.input_mut().events.push(button(false));
+    h.step();
+    let orbited = h.state().ring3d.camera;
+    assert!(
+        (orbited.yaw - before.yaw).abs() > 0.1 && (orbited.pitch - before.pitch).abs() > 0.02,
+        "a drag must orbit: {before:?} → {orbited:?}"
+    );
+    h.input_mut().events.push(Event::MouseWheel {
+        unit: egui::MouseWheelUnit::Point,
+        delta: egui::vec2(0.0, 120.0),
+        phase: egui::TouchPhase::Move,
+        source: egui::MouseWheelSource::Wheel,
+        modifiers: Modifiers::NONE,
+    });
+    h.run_steps(20);
+    let zoomed = h.state().ring3d.camera;
+    assert!(
+        zoomed.distance < orbited.distance * 0.9,
+        "a scroll must zoom in: {zoomed:?}"
+    );
+    h.get_by_label("Reset view").click();
+    h.run_steps(2);
+    assert_eq!(
+        h.state().ring3d.camera,
+        ringlab::app::ring3d::camera::OrbitCamera::overview()
+    );
 }
