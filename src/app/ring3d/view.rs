@@ -14,7 +14,7 @@ use crate::app::timeline::{nearest_index, stroke_name};
 use crate::model::{ModelKind, Params};
 use eframe::egui_wgpu;
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Vec2};
-use std::sync::Arc;
+use std::sync::{Arc, Weak};
 
 /// What the view shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -42,10 +42,33 @@ pub struct Ring3dData<'a> {
     pub running: bool,
 }
 
-type RunKey = (usize, usize, u64, ColourBy, bool);
+/// The run and the exaggeration a cached liner was built for.
+type LinerKey = (Weak<RunResult>, u64);
+
+/// A built scene: ring mesh, drawn ring, two caption lines, legend.
+type Built = (Arc<Mesh>, DrawnRing, [String; 2], Option<(ColourBy, Scale)>);
+
+/// What a cached ring mesh was built from. The run is held weakly, so its
+/// address cannot be reused by a later run while the key exists.
+#[derive(Debug, Clone)]
+struct RunKey {
+    run: Weak<RunResult>,
+    field: usize,
+    exaggeration: u64,
+    by: ColourBy,
+    cycle_scale: bool,
+}
+
+impl RunKey {
+    fn same(&self, o: &Self) -> bool {
+        Weak::ptr_eq(&self.run, &o.run)
+            && (self.field, self.exaggeration, self.by, self.cycle_scale)
+                == (o.field, o.exaggeration, o.by, o.cycle_scale)
+    }
+}
 
 /// State of the 3D ring tab.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct Ring3dView {
     /// The renderer was installed (a wgpu render state exists).
     pub gpu: bool,
@@ -62,7 +85,7 @@ pub struct Ring3dView {
     /// Mode amplitude (bore radii at the largest |u, w|).
     pub mode_amplitude: f64,
     run_cache: Option<(RunKey, Arc<Mesh>, Scale)>,
-    liner_cache: Option<((usize, u64), Arc<Mesh>)>,
+    liner_cache: Option<(LinerKey, Arc<Mesh>)>,
 }
 
 impl Default for Ring3dView {
@@ -152,11 +175,11 @@ impl Ring3dView {
         if self.show == Show::Run && data.running {
             caption[1].push_str(" · a new run is in progress: this is the last finished one");
         }
-        let liner_params = match self.show {
-            Show::Run => data.run.map(|r| &r.params),
-            Show::Mode => None,
+        // the free modes do not involve the liner: the ring is shown alone
+        let liner = match self.show {
+            Show::Run => self.liner(data.run, *exaggeration),
+            Show::Mode => Arc::new(Mesh::default()),
         };
-        let liner = self.liner(liner_params, *exaggeration);
         let bg = ui.visuals().extreme_bg_color;
         let ppp = ui.ctx().pixels_per_point();
         let size_px = [
@@ -256,27 +279,22 @@ impl Ring3dView {
         }
     }
 
-    fn liner(&mut self, p: Option<&Params>, exaggeration: f64) -> Arc<Mesh> {
+    fn liner(&mut self, run: Option<&Arc<RunResult>>, exaggeration: f64) -> Arc<Mesh> {
         let key = (
-            p.map_or(0, |p| p as *const Params as usize),
+            run.map(Arc::downgrade).unwrap_or_default(),
             exaggeration.to_bits(),
         );
-        if let Some((k, m)) = &self.liner_cache {
-            if *k == key {
+        if let Some(((w, e), m)) = &self.liner_cache {
+            if Weak::ptr_eq(w, &key.0) && *e == key.1 {
                 return m.clone();
             }
         }
-        let m = Arc::new(scene::liner(p, exaggeration));
+        let m = Arc::new(scene::liner(run.map(|r| &r.params), exaggeration));
         self.liner_cache = Some((key, m.clone()));
         m
     }
 
-    #[allow(clippy::type_complexity)]
-    fn run_scene(
-        &mut self,
-        data: &Ring3dData<'_>,
-        exaggeration: f64,
-    ) -> Result<(Arc<Mesh>, DrawnRing, [String; 2], Option<(ColourBy, Scale)>), String> {
+    fn run_scene(&mut self, data: &Ring3dData<'_>, exaggeration: f64) -> Result<Built, String> {
         let Some(run) = data.run else {
             return Err("No result yet: press Run.".into());
         };
@@ -286,15 +304,15 @@ impl Ring3dView {
         };
         let field = &r.fields[fi];
         let drawn = DrawnRing::new(&run.params, &r.nodes_x_m);
-        let key: RunKey = (
-            Arc::as_ptr(run) as usize,
-            fi,
-            exaggeration.to_bits(),
-            self.colour_by,
-            self.cycle_scale,
-        );
+        let key = RunKey {
+            run: Arc::downgrade(run),
+            field: fi,
+            exaggeration: exaggeration.to_bits(),
+            by: self.colour_by,
+            cycle_scale: self.cycle_scale,
+        };
         let (mesh, scale) = match &self.run_cache {
-            Some((k, m, s)) if *k == key => (m.clone(), *s),
+            Some((k, m, s)) if k.same(&key) => (m.clone(), *s),
             _ => {
                 let scale = if self.cycle_scale {
                     Scale::of(self.colour_by, &r.fields)
@@ -353,11 +371,7 @@ impl Ring3dView {
         Ok((mesh, drawn, caption, Some((self.colour_by, scale))))
     }
 
-    #[allow(clippy::type_complexity)]
-    fn mode_scene(
-        &mut self,
-        data: &Ring3dData<'_>,
-    ) -> Result<(Arc<Mesh>, DrawnRing, [String; 2], Option<(ColourBy, Scale)>), String> {
+    fn mode_scene(&mut self, data: &Ring3dData<'_>) -> Result<Built, String> {
         let Some(p) = data.params else {
             return Err("Fix the parameters to see the ring's modes.".into());
         };
@@ -377,7 +391,7 @@ impl Ring3dView {
                 m.kind.get(i).copied().unwrap_or("")
             ),
             format!(
-                "shape A·sin(ωt)·(u, w), A = {:.2} bore radii at the largest |u, w|",
+                "shape A·sin(ωt)·(u, w), A = {:.2} bore radii at the largest |u, w|; the ring alone (free modes, no liner)",
                 self.mode_amplitude
             ),
         ];
