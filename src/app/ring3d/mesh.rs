@@ -31,6 +31,8 @@ pub struct Mesh {
     pub vertices: Vec<Vertex>,
     /// Triangles, three indices each.
     pub indices: Vec<u32>,
+    /// A point to label, if any (the ring: the middle of its end gap).
+    pub anchor: Option<[f32; 3]>,
 }
 
 impl Mesh {
@@ -161,8 +163,10 @@ pub fn ring_mesh(
         m.strip(first, 2, (n + 1) as u32);
     }
     // the end faces at the gap: the section polygon, fanned from its centre
+    let mut ends = Vec::new();
     for (k, sign) in [(0usize, -1.0), (n, 1.0)] {
         let (_, th, r) = frames[k];
+        ends.push(at(th, r, 0.0));
         let normal = [-sign * th.sin(), sign * th.cos(), 0.0];
         let centre = m.push(at(th, r - 0.5 * a, 0.0), normal, STEEL);
         let mut ring: Vec<[f64; 2]> = face.iter().map(|&(x, d)| [r - d, -x]).collect();
@@ -177,6 +181,9 @@ pub fn ring_mesh(
             m.indices
                 .extend_from_slice(&[centre, first + i, first + (i + 1) % len]);
         }
+    }
+    if let [a, b] = ends.as_slice() {
+        m.anchor = Some([0, 1, 2].map(|i| (0.5 * (a[i] + b[i])) as f32));
     }
     m
 }

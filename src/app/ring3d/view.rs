@@ -186,6 +186,7 @@ impl Ring3dView {
             (rect.width() * ppp).round().max(1.0) as u32,
             (rect.height() * ppp).round().max(1.0) as u32,
         ];
+        let gap = ring_mesh.anchor.unwrap_or(drawn.gap_point());
         painter.add(egui_wgpu::Callback::new_paint_callback(
             rect,
             Ring3dCallback {
@@ -199,7 +200,9 @@ impl Ring3dView {
                 size_px,
             },
         ));
-        self.overlay(&painter, rect, &drawn, &caption, legend, text, weak, bg);
+        self.overlay(
+            &painter, rect, &drawn, gap, &caption, legend, text, weak, bg,
+        );
     }
 
     fn controls(&mut self, ui: &mut egui::Ui, data: &Ring3dData<'_>, exaggeration: &mut f64) {
@@ -404,6 +407,7 @@ impl Ring3dView {
         painter: &egui::Painter,
         rect: Rect,
         drawn: &DrawnRing,
+        gap: [f32; 3],
         caption: &[String; 2],
         legend: Option<(ColourBy, Scale)>,
         text: Color32,
@@ -434,7 +438,7 @@ impl Ring3dView {
         );
         let aspect = rect.width() / rect.height().max(1.0);
         let gap_col = Color32::from_rgb(214, 39, 40);
-        if let Some(f) = self.camera.project(aspect, drawn.gap_point()) {
+        if let Some(f) = self.camera.project(aspect, gap) {
             let at = rect.min + Vec2::new(f[0] * rect.width(), f[1] * rect.height());
             if rect.shrink(4.0).contains(at) {
                 let label = at + Vec2::new(24.0, -34.0);
