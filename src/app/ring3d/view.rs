@@ -299,7 +299,11 @@ impl Ring3dView {
 
     fn run_scene(&mut self, data: &Ring3dData<'_>, exaggeration: f64) -> Result<Built, String> {
         let Some(run) = data.run else {
-            return Err("No result yet: press Run.".into());
+            return Err(if data.running {
+                "Running: the ring appears when the first run is done.".into()
+            } else {
+                "No result yet: press Run.".into()
+            });
         };
         let r = &run.result;
         let Some(fi) = nearest_index(r.fields.iter().map(|f| f.crank_deg), data.angle_deg) else {
