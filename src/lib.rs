@@ -19,6 +19,6 @@ pub mod preset;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 
-/// The desktop explorer (feature `gui`, native only).
-#[cfg(all(feature = "gui", not(target_arch = "wasm32")))]
+/// The explorer (feature `gui`): desktop, or the web on wasm32.
+#[cfg(feature = "gui")]
 pub mod app;

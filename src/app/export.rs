@@ -3,7 +3,9 @@
 //! plotted series, [`super::svg`]) or PNG (that SVG rasterised at the chosen
 //! size by [`crate::figures::raster`], resvg with the embedded DejaVu Sans,
 //! so it needs no window and is the same headless). Every file is written atomically
-//! ([`crate::output::write_atomic`]); a failed write says why.
+//! ([`crate::output::write_atomic`]); a failed write says why. On the web
+//! the files are browser downloads and PNG export is absent (resvg is
+//! native-only).
 
 use super::plot_spec::PlotSpec;
 use super::state::RunResult;
@@ -109,23 +111,7 @@ impl ExportState {
         angle_deg: f64,
     ) -> ExportAction {
         let mut act = ExportAction::None;
-        ui.horizontal(|ui| {
-            let lab = ui.label("Directory");
-            ui.add(egui::TextEdit::singleline(&mut self.dir).desired_width(300.0))
-                .labelled_by(lab.id);
-            if ui
-                .button("Choose…")
-                .on_hover_text("pick the output directory")
-                .clicked()
-            {
-                if let Some(d) = rfd::FileDialog::new()
-                    .set_directory(&self.dir)
-                    .pick_folder()
-                {
-                    self.dir = d.display().to_string();
-                }
-            }
-        });
+        self.directory_ui(ui);
         ui.add_space(6.0);
         ui.add_enabled_ui(have_result, |ui| {
             ui.strong("Data");
@@ -196,6 +182,7 @@ impl ExportState {
                     {
                         act = ExportAction::Svg(s.id);
                     }
+                    #[cfg(not(target_arch = "wasm32"))]
                     if ui
                         .button(format!("{} PNG", s.id))
                         .on_hover_text("the SVG figure rasterised at the chosen size")
@@ -211,5 +198,35 @@ impl ExportState {
             ui.weak("Run first: there is nothing to export yet.");
         }
         act
+    }
+
+    /// Where files go: a directory on the desktop.
+    #[cfg(not(target_arch = "wasm32"))]
+    fn directory_ui(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            let lab = ui.label("Directory");
+            ui.add(egui::TextEdit::singleline(&mut self.dir).desired_width(300.0))
+                .labelled_by(lab.id);
+            if ui
+                .button("Choose…")
+                .on_hover_text("pick the output directory")
+                .clicked()
+            {
+                if let Some(d) = rfd::FileDialog::new()
+                    .set_directory(&self.dir)
+                    .pick_folder()
+                {
+                    self.dir = d.display().to_string();
+                }
+            }
+        });
+    }
+
+    /// Where files go: the browser's downloads on the web.
+    #[cfg(target_arch = "wasm32")]
+    fn directory_ui(&mut self, ui: &mut egui::Ui) {
+        ui.label(
+            "Each file is offered as a browser download (PNG export is desktop only: use SVG).",
+        );
     }
 }

@@ -1,8 +1,11 @@
-//! The desktop explorer (feature `gui`): an eframe app over the cycle
-//! stepper. Data flows one way: the parameter panel builds validated
-//! [`crate::model::Params`], the [`runner`] drives the stepper on a
-//! background thread and streams frames back over one channel, and the
-//! views only read the results they are given (no view calls the solver).
+//! The explorer (feature `gui`): an eframe app over the cycle stepper, on
+//! the desktop and, built for wasm32, in the browser ([`web`]). Data flows
+//! one way: the parameter panel builds validated
+//! [`crate::model::Params`], the [`runner`] drives the stepper ([`job`]) on
+//! a background thread (on the web: in ~10 ms slices per frame) and streams
+//! frames back, and the views only read the results they are given (no view
+//! calls the solver). [`files`] opens and writes files (native dialogs, or
+//! the browser's pick and download); [`status`] is the app's state as JSON.
 //!
 //! One file per view: [`params_panel`], [`runner`], [`cycle_plots`],
 //! [`timeline`], [`schematic`], [`polar`], [`fields`], [`modes`],
@@ -14,6 +17,8 @@ pub mod compare;
 pub mod cycle_plots;
 pub mod export;
 pub mod fields;
+pub mod files;
+pub mod job;
 pub mod modes;
 pub mod params_panel;
 pub mod plot_spec;
@@ -23,12 +28,16 @@ pub mod ring3d;
 pub mod runner;
 pub mod schematic;
 pub mod state;
+pub mod status;
 pub mod svg;
 pub mod timeline;
+#[cfg(target_arch = "wasm32")]
+pub mod web;
 
 pub use state::{ExplorerApp, RunResult, Tab};
 
 /// Opens the explorer window on the default preset (or the saved state).
+#[cfg(not(target_arch = "wasm32"))]
 pub fn run_native() -> eframe::Result<()> {
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()

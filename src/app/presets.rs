@@ -1,7 +1,8 @@
 //! Preset sources: the files in `presets/` next to the working directory,
 //! with the shipped presets embedded as a fallback (so the app works from
-//! any directory), and a reader for data files named by a preset (files
-//! imported or dropped in the app first, then embedded ones, then disk).
+//! any directory, and in the browser, where there is no file system), and
+//! a reader for data files named by a preset (files imported or dropped in
+//! the app first, then embedded ones, then disk).
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -9,11 +10,30 @@ use std::path::{Path, PathBuf};
 /// The default preset's name.
 pub const DEFAULT_PRESET: &str = "crf450r_motored.toml";
 
-/// Presets compiled into the binary: (file name, text).
-pub const EMBEDDED: &[(&str, &str)] = &[(
-    "crf450r_motored.toml",
-    include_str!("../../presets/crf450r_motored.toml"),
-)];
+/// Presets compiled into the binary (all of `presets/`; the web build has
+/// no other): (file name, text), the default first.
+pub const EMBEDDED: &[(&str, &str)] = &[
+    (
+        "crf450r_motored.toml",
+        include_str!("../../presets/crf450r_motored.toml"),
+    ),
+    (
+        "crf450r_fired_3000.toml",
+        include_str!("../../presets/crf450r_fired_3000.toml"),
+    ),
+    (
+        "crf450r_fired_4000.toml",
+        include_str!("../../presets/crf450r_fired_4000.toml"),
+    ),
+    (
+        "crf450r_fired_5000.toml",
+        include_str!("../../presets/crf450r_fired_5000.toml"),
+    ),
+    (
+        "crf450r_fired_6000.toml",
+        include_str!("../../presets/crf450r_fired_6000.toml"),
+    ),
+];
 
 /// One preset the picker offers.
 #[derive(Debug, Clone, PartialEq)]

@@ -1,17 +1,30 @@
-//! The solver runner: one background thread at a time drives the
-//! [`CycleStepper`] and sends its progress, a snapshot of the frames so far
-//! (every ~50 ms) and the final result back over one channel. Starting a new
-//! job cancels the old one (its messages are ignored: each job has its own
-//! channel and cancel flag). The UI thread only polls.
+//! The solver runner: one job at a time drives the [`CycleStepper`]
+//! through a [`JobDriver`], which reports its progress, a snapshot of the
+//! frames so far (every ~50 ms) and the final result as [`RunMsg`]s.
+//! Natively the driver runs on a background thread and the messages come
+//! back over one channel; on the web (no threads) [`Runner::poll`] advances
+//! it for about [`WEB_SLICE`] per frame and asks for the next frame while it
+//! runs. Starting a new job cancels the old one (its messages are ignored:
+//! each job has its own channel and cancel flag, or its own driver). The UI
+//! only polls.
+//!
+//! [`CycleStepper`]: crate::model::CycleStepper
 
-use crate::model::{CycleResult, CycleStepper, FieldCapture, Frame, Params, SolveError};
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::mpsc::{channel, Receiver, Sender, TryRecvError};
-use std::sync::Arc;
-use std::time::{Duration, Instant};
+use super::job::JobDriver;
+use crate::model::{CycleResult, Frame, Params};
+#[cfg(not(target_arch = "wasm32"))]
+use std::sync::{
+    atomic::{AtomicBool, Ordering},
+    mpsc::{channel, Receiver, Sender, TryRecvError},
+    Arc,
+};
+use web_time::{Duration, Instant};
 
-/// How often the thread sends a snapshot of the frames so far.
+/// How often the driver sends a snapshot of the frames so far.
 pub const SNAPSHOT_INTERVAL: Duration = Duration::from_millis(50);
+
+/// The solver time per frame on the web.
+pub const WEB_SLICE: Duration = Duration::from_millis(10);
 
 /// What a job runs.
 #[derive(Debug, Clone)]
@@ -67,10 +80,23 @@ pub enum RunMsg {
 
 struct Job {
     id: u64,
-    rx: Receiver<RunMsg>,
-    cancel: Arc<AtomicBool>,
     started: Instant,
     sweep: bool,
+    backend: Backend,
+}
+
+/// The native job: a thread, its channel and its cancel flag.
+#[cfg(not(target_arch = "wasm32"))]
+struct Backend {
+    rx: Receiver<RunMsg>,
+    cancel: Arc<AtomicBool>,
+}
+
+/// The web job: the driver itself, advanced in [`Runner::poll`].
+#[cfg(target_arch = "wasm32")]
+struct Backend {
+    driver: JobDriver,
+    ctx: Option<egui::Context>,
 }
 
 /// The runner (UI side).
@@ -92,36 +118,15 @@ impl Runner {
         self.cancel();
         self.next_id += 1;
         let id = self.next_id;
-        let (tx, rx) = channel();
-        let cancel = Arc::new(AtomicBool::new(false));
-        let flag = cancel.clone();
         let sweep = matches!(kind, JobKind::Sweep { .. });
-        let spawned = std::thread::Builder::new()
-            .name(format!("ringlab-run-{id}"))
-            .spawn(move || run_job(kind, &tx, &flag, ctx.as_ref()));
-        if let Err(e) = spawned {
-            let (tx2, rx2) = channel();
-            let _ = tx2.send(RunMsg::Failed(format!(
-                "cannot start the solver thread: {e}"
-            )));
-            self.job = Some(Job {
-                id,
-                rx: rx2,
-                cancel,
-                started: Instant::now(),
-                sweep,
-            });
-            return id;
-        }
         self.fraction = 0.0;
         self.elapsed_s = 0.0;
         self.cycle = 1;
         self.job = Some(Job {
             id,
-            rx,
-            cancel,
             started: Instant::now(),
             sweep,
+            backend: Backend::start(id, kind, ctx),
         });
         id
     }
@@ -129,7 +134,7 @@ impl Runner {
     /// Cancels the running job, if any (it stops between two steps).
     pub fn cancel(&mut self) {
         if let Some(j) = self.job.take() {
-            j.cancel.store(true, Ordering::Relaxed);
+            j.backend.cancel();
         }
     }
 
@@ -149,53 +154,33 @@ impl Runner {
     }
 
     /// Messages received since the last poll (the job ends with its last).
+    /// On the web this is where the solver runs, for about [`WEB_SLICE`].
     pub fn poll(&mut self) -> Vec<RunMsg> {
-        let mut out = Vec::new();
-        let Some(job) = &self.job else {
-            return out;
+        let Some(job) = &mut self.job else {
+            return Vec::new();
         };
-        let mut finished = false;
-        loop {
-            match job.rx.try_recv() {
-                Ok(m) => {
-                    match &m {
-                        RunMsg::Progress {
-                            fraction,
-                            cycle,
-                            elapsed_s,
-                        } => {
-                            self.fraction = *fraction;
-                            self.cycle = *cycle;
-                            self.elapsed_s = *elapsed_s;
-                        }
-                        RunMsg::Done { .. }
-                        | RunMsg::SweepDone
-                        | RunMsg::Failed(_)
-                        | RunMsg::Cancelled => finished = true,
-                        _ => {}
-                    }
-                    out.push(m);
-                    if finished {
-                        break;
-                    }
+        let (out, mut finished) = job.backend.receive();
+        for m in &out {
+            match m {
+                RunMsg::Progress {
+                    fraction,
+                    cycle,
+                    elapsed_s,
+                } => {
+                    self.fraction = *fraction;
+                    self.cycle = *cycle;
+                    self.elapsed_s = *elapsed_s;
                 }
-                Err(TryRecvError::Empty) => break,
-                Err(TryRecvError::Disconnected) => {
-                    out.push(RunMsg::Failed(
-                        "the solver thread stopped unexpectedly".into(),
-                    ));
-                    finished = true;
-                    break;
+                RunMsg::Done { .. } | RunMsg::SweepDone | RunMsg::Failed(_) | RunMsg::Cancelled => {
+                    finished = true
                 }
-            }
-        }
-        if let Some(j) = &self.job {
-            if !finished {
-                self.elapsed_s = j.started.elapsed().as_secs_f64();
+                _ => {}
             }
         }
         if finished {
             self.job = None;
+        } else {
+            self.elapsed_s = job.started.elapsed().as_secs_f64();
         }
         out
     }
@@ -206,132 +191,109 @@ impl Runner {
     }
 }
 
+#[cfg(not(target_arch = "wasm32"))]
+impl Backend {
+    fn start(id: u64, kind: JobKind, ctx: Option<egui::Context>) -> Self {
+        let (tx, rx) = channel();
+        let cancel = Arc::new(AtomicBool::new(false));
+        let flag = cancel.clone();
+        let spawned = std::thread::Builder::new()
+            .name(format!("ringlab-run-{id}"))
+            .spawn(move || run_on_thread(kind, &tx, &flag, ctx.as_ref()));
+        if let Err(e) = spawned {
+            let (tx2, rx2) = channel();
+            let _ = tx2.send(RunMsg::Failed(format!(
+                "cannot start the solver thread: {e}"
+            )));
+            return Self { rx: rx2, cancel };
+        }
+        Self { rx, cancel }
+    }
+
+    fn cancel(self) {
+        self.cancel.store(true, Ordering::Relaxed);
+    }
+
+    /// The messages waiting, up to the job's last; and whether the thread
+    /// is gone without one.
+    fn receive(&mut self) -> (Vec<RunMsg>, bool) {
+        let mut out = Vec::new();
+        loop {
+            match self.rx.try_recv() {
+                Ok(m) => {
+                    let last = matches!(
+                        m,
+                        RunMsg::Done { .. }
+                            | RunMsg::SweepDone
+                            | RunMsg::Failed(_)
+                            | RunMsg::Cancelled
+                    );
+                    out.push(m);
+                    if last {
+                        return (out, false);
+                    }
+                }
+                Err(TryRecvError::Empty) => return (out, false),
+                Err(TryRecvError::Disconnected) => {
+                    out.push(RunMsg::Failed(
+                        "the solver thread stopped unexpectedly".into(),
+                    ));
+                    return (out, true);
+                }
+            }
+        }
+    }
+}
+
+#[cfg(target_arch = "wasm32")]
+impl Backend {
+    fn start(_id: u64, kind: JobKind, ctx: Option<egui::Context>) -> Self {
+        Self {
+            driver: JobDriver::new(kind),
+            ctx,
+        }
+    }
+
+    /// Dropping the driver stops the job.
+    fn cancel(self) {}
+
+    /// One slice of the solver; the next frame is asked for while it runs.
+    fn receive(&mut self) -> (Vec<RunMsg>, bool) {
+        let never = std::sync::atomic::AtomicBool::new(false);
+        let out = self.driver.advance(WEB_SLICE, &never);
+        if !self.driver.is_finished() {
+            if let Some(c) = &self.ctx {
+                c.request_repaint();
+            }
+        }
+        (out, false)
+    }
+}
+
+/// The thread's loop: the driver's messages in 50 ms slices, until the job
+/// ends, is cancelled or the UI side is gone.
+#[cfg(not(target_arch = "wasm32"))]
+fn run_on_thread(
+    kind: JobKind,
+    tx: &Sender<RunMsg>,
+    cancel: &AtomicBool,
+    ctx: Option<&egui::Context>,
+) {
+    let mut driver = JobDriver::new(kind);
+    while !driver.is_finished() {
+        for m in driver.advance(SNAPSHOT_INTERVAL, cancel) {
+            if !send(tx, ctx, m) {
+                return;
+            }
+        }
+    }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
 fn send(tx: &Sender<RunMsg>, ctx: Option<&egui::Context>, m: RunMsg) -> bool {
     let ok = tx.send(m).is_ok();
     if let Some(c) = ctx {
         c.request_repaint();
     }
     ok
-}
-
-fn run_job(kind: JobKind, tx: &Sender<RunMsg>, cancel: &AtomicBool, ctx: Option<&egui::Context>) {
-    let started = Instant::now();
-    match kind {
-        JobKind::Single(params) => {
-            match run_one(
-                *params,
-                FieldCapture::All,
-                tx,
-                cancel,
-                ctx,
-                started,
-                0.0,
-                1.0,
-                true,
-            ) {
-                Ok(result) => {
-                    let wall_s = started.elapsed().as_secs_f64();
-                    let _ = send(
-                        tx,
-                        ctx,
-                        RunMsg::Done {
-                            result: Box::new(result),
-                            wall_s,
-                        },
-                    );
-                }
-                Err(m) => {
-                    let _ = send(tx, ctx, m);
-                }
-            }
-        }
-        JobKind::Sweep { key: _, cases } => {
-            let n = cases.len().max(1) as f64;
-            for (i, (value, params)) in cases.into_iter().enumerate() {
-                let lo = i as f64 / n;
-                match run_one(
-                    params,
-                    FieldCapture::None,
-                    tx,
-                    cancel,
-                    ctx,
-                    started,
-                    lo,
-                    1.0 / n,
-                    false,
-                ) {
-                    Ok(r) => {
-                        let mut summary = r.summary;
-                        summary.wall_time_s = started.elapsed().as_secs_f64();
-                        if !send(
-                            tx,
-                            ctx,
-                            RunMsg::SweepCase {
-                                index: i,
-                                value,
-                                summary: Box::new(summary),
-                            },
-                        ) {
-                            return;
-                        }
-                    }
-                    Err(m) => {
-                        let _ = send(tx, ctx, m);
-                        return;
-                    }
-                }
-            }
-            let _ = send(tx, ctx, RunMsg::SweepDone);
-        }
-    }
-}
-
-#[allow(clippy::too_many_arguments)]
-fn run_one(
-    params: Params,
-    capture: FieldCapture,
-    tx: &Sender<RunMsg>,
-    cancel: &AtomicBool,
-    ctx: Option<&egui::Context>,
-    started: Instant,
-    lo: f64,
-    span: f64,
-    stream: bool,
-) -> Result<CycleResult, RunMsg> {
-    let mut st = CycleStepper::new(params).map_err(|e| RunMsg::Failed(e.to_string()))?;
-    st.set_field_capture(capture);
-    let mut last = Instant::now();
-    loop {
-        if cancel.load(Ordering::Relaxed) {
-            return Err(RunMsg::Cancelled);
-        }
-        let status = st.step().map_err(|e| match e {
-            SolveError::Cancelled => RunMsg::Cancelled,
-            e => RunMsg::Failed(e.to_string()),
-        })?;
-        if status == crate::model::StepStatus::Finished {
-            break;
-        }
-        if last.elapsed() >= SNAPSHOT_INTERVAL {
-            last = Instant::now();
-            let p = st.progress();
-            let ok = send(
-                tx,
-                ctx,
-                RunMsg::Progress {
-                    fraction: lo + span * p.fraction,
-                    cycle: p.cycle,
-                    elapsed_s: started.elapsed().as_secs_f64(),
-                },
-            );
-            if !ok {
-                return Err(RunMsg::Cancelled);
-            }
-            if stream {
-                let _ = tx.send(RunMsg::Frames(st.current_frames().to_vec()));
-            }
-        }
-    }
-    st.into_result()
-        .ok_or_else(|| RunMsg::Failed("the solver finished without a result".into()))
 }

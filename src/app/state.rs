@@ -226,7 +226,7 @@ impl ExplorerApp {
         }
     }
 
-    fn say(&mut self, text: impl Into<String>, error: bool) {
+    pub(super) fn say(&mut self, text: impl Into<String>, error: bool) {
         self.status = Status {
             text: text.into(),
             error,
@@ -415,7 +415,7 @@ impl ExplorerApp {
         }
     }
 
-    fn load_entry(&mut self, e: &PresetEntry) {
+    pub(super) fn load_entry(&mut self, e: &PresetEntry) {
         match self.editor.load_entry(e) {
             Ok(()) => self.say(format!("loaded {}", e.label()), false),
             Err(m) => self.say(m, true),
@@ -451,58 +451,6 @@ impl ExplorerApp {
                 false,
             ),
             Err(e) => self.say(e, true),
-        }
-    }
-
-    fn save_preset_dialog(&mut self) {
-        let Some(path) = rfd::FileDialog::new()
-            .add_filter("preset", &["toml"])
-            .set_file_name("preset.toml")
-            .save_file()
-        else {
-            return;
-        };
-        let text = self.editor.toml_text();
-        match crate::output::write_atomic(&path, text.as_bytes()) {
-            Ok(()) => self.say(format!("saved {}", path.display()), false),
-            Err(e) => self.say(format!("cannot write {}: {e}", path.display()), true),
-        }
-    }
-
-    fn handle_dropped(&mut self, ctx: &egui::Context) {
-        let dropped = ctx.input(|i| i.raw.dropped_files.clone());
-        for f in dropped {
-            let path = f.path().to_path_buf();
-            let name = path.display().to_string();
-            let text = f
-                .bytes()
-                .and_then(|b| String::from_utf8(b).map_err(|e| e.to_string()));
-            let text = match text {
-                Ok(t) => t,
-                Err(e) => {
-                    self.say(format!("{name}: cannot read the dropped file: {e}"), true);
-                    continue;
-                }
-            };
-            let lower = name.to_lowercase();
-            if lower.ends_with(".toml") {
-                let e = PresetEntry {
-                    name: path
-                        .file_name()
-                        .map(|n| n.to_string_lossy().to_string())
-                        .unwrap_or_else(|| name.clone()),
-                    path: path.is_absolute().then(|| path.clone()),
-                    text,
-                };
-                self.load_entry(&e);
-            } else if lower.ends_with(".csv") {
-                self.import_pressure(&name, text);
-            } else {
-                self.say(
-                    format!("{name}: drop a preset (.toml) or a pressure trace (.csv)"),
-                    true,
-                );
-            }
         }
     }
 
@@ -591,6 +539,14 @@ impl ExplorerApp {
                     ));
                 }
             }
+            #[cfg(target_arch = "wasm32")]
+            ExportAction::Png(id) => {
+                return self.say(
+                    format!("{id}.png: PNG export is desktop only (use SVG)"),
+                    true,
+                )
+            }
+            #[cfg(not(target_arch = "wasm32"))]
             ExportAction::Png(id) => {
                 if let Some(s) = specs.iter().find(|s| s.id == *id) {
                     let svg = super::svg::plot_svg(s, w, h, Some(angle));
@@ -627,21 +583,6 @@ impl ExplorerApp {
             }
         }
         self.write_files(&dir, &files);
-    }
-
-    fn write_files(&mut self, dir: &std::path::Path, files: &[(String, Vec<u8>)]) {
-        let mut written = Vec::new();
-        for (name, bytes) in files {
-            match export::write_file(dir, name, bytes) {
-                Ok(p) => written.push(p.display().to_string()),
-                Err(e) => return self.say(e, true),
-            }
-        }
-        let msg = match written.as_slice() {
-            [one] => format!("wrote {one}"),
-            many => format!("wrote {} files to {}", many.len(), dir.display()),
-        };
-        self.say(msg, false);
     }
 
     /// Auto re-run: a valid change starts a run once no edit came for 0.6 s.
@@ -745,9 +686,7 @@ impl ExplorerApp {
                 self.load_entry(&e);
             }
             if ui.button("Load…").on_hover_text("open a preset file (.toml); or drop one on the window").clicked() {
-                if let Some(p) = rfd::FileDialog::new().add_filter("preset", &["toml"]).pick_file() {
-                    self.load_preset_path(&p);
-                }
+                self.open_preset_dialog();
             }
             if ui.button("Save…").on_hover_text("save the current parameters as a preset file").clicked() {
                 self.save_preset_dialog();
@@ -761,18 +700,13 @@ impl ExplorerApp {
                 .on_hover_text("a chamber pressure trace: columns crank_deg, pressure_<unit> (bar, kpa, mpa, pa, psi); or drop it on the window")
                 .clicked()
             {
-                if let Some(p) = rfd::FileDialog::new().add_filter("CSV", &["csv"]).pick_file() {
-                    match std::fs::read_to_string(&p) {
-                        Ok(t) => self.import_pressure(&p.display().to_string(), t),
-                        Err(e) => self.say(format!("{}: cannot read the file: {e}", p.display()), true),
-                    }
-                }
+                self.import_pressure_dialog();
             }
             ui.separator();
             let valid = self.editor.params().is_some();
             let run = ui
                 .add_enabled(valid, egui::Button::new(RichText::new("Run").strong()))
-                .on_hover_text("solve the cycle on a background thread (a new run cancels the old)")
+                .on_hover_text(RUN_HINT)
                 .on_disabled_hover_text(self.editor.problem().unwrap_or_default());
             if run.clicked() {
                 self.start_run(Some(ui.ctx().clone()));
@@ -980,9 +914,25 @@ impl ExplorerApp {
     }
 }
 
+/// The Run button's tooltip.
+#[cfg(not(target_arch = "wasm32"))]
+const RUN_HINT: &str = "solve the cycle on a background thread (a new run cancels the old)";
+/// The Run button's tooltip (the web has no threads).
+#[cfg(target_arch = "wasm32")]
+const RUN_HINT: &str = "solve the cycle in slices between frames (a new run cancels the old)";
+
 impl eframe::App for ExplorerApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         self.show(ui);
+        #[cfg(target_arch = "wasm32")]
+        super::web::publish_status(super::status::status_json(self).to_string());
+    }
+
+    /// On the web eframe saves only on this interval and when the page
+    /// loses focus (closing a tab gives no chance to save): save often.
+    #[cfg(target_arch = "wasm32")]
+    fn auto_save_interval(&self) -> std::time::Duration {
+        std::time::Duration::from_secs(5)
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
