@@ -4,7 +4,8 @@
 //! - [`model`]: parameters, ring models and the resumable cycle stepper;
 //! - [`preset`]: preset files and their validation;
 //! - [`output`]: CSV and JSON writers of results;
-//! - `cli`: the command line (native only).
+//! - `cli`: the command line (native only);
+//! - `validation`: the seed's figures and headline numbers (native only).
 
 // Index loops over neighbouring nodes (i−1, i, i+1) are the clearest form
 // of the stencils in the numerical kernels.
@@ -18,6 +19,10 @@ pub mod preset;
 
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
+
+/// The seed's results reproduced from the shipped presets (native only).
+#[cfg(not(target_arch = "wasm32"))]
+pub mod validation;
 
 /// The explorer (feature `gui`): desktop, or the web on wasm32.
 #[cfg(feature = "gui")]

@@ -245,3 +245,33 @@ fn good_csv_trace_runs() {
     assert!(ok, "{err}");
     assert!(out.join("cycle.csv").exists() && out.join("summary.json").exists());
 }
+
+#[test]
+fn reproduce_seed_without_a_presets_folder_fails_cleanly() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let out = tmp.path().join("out");
+    let out_s = out.to_string_lossy().to_string();
+    let missing = tmp.path().join("no-such-folder");
+    let missing_s = missing.to_string_lossy().to_string();
+    let (ok, _, err) = ringlab(&[
+        "figures",
+        "--reproduce-seed",
+        "--presets",
+        &missing_s,
+        "--out",
+        &out_s,
+    ]);
+    assert!(!ok, "expected failure");
+    assert!(err.contains("not a folder of presets"), "{err}");
+    assert!(err.contains(&missing_s), "names the folder: {err}");
+    assert!(!out.exists(), "nothing written");
+}
+
+#[test]
+fn figures_needs_an_input_or_reproduce_seed() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let out_s = tmp.path().join("out").to_string_lossy().to_string();
+    let (ok, _, err) = ringlab(&["figures", "--out", &out_s]);
+    assert!(!ok, "expected failure");
+    assert!(err.contains("<INPUT>"), "{err}");
+}

@@ -1,5 +1,6 @@
 //! `ringlab figures`: SVG and PNG figures of a run directory (cycle plots)
-//! or of a sweep table (the loss bar chart of seed Fig. 8).
+//! or of a sweep table (the loss bar chart of seed Fig. 8); with
+//! `--reproduce-seed`, the seed's figures from the shipped presets.
 
 use super::run::write_outputs;
 use crate::figures::raster::svg_to_png;
@@ -11,7 +12,22 @@ use std::path::{Path, PathBuf};
 #[derive(Debug, Args)]
 pub struct FiguresArgs {
     /// A run directory (with cycle.csv), a sweep.csv, or a preset to run first.
-    pub input: PathBuf,
+    #[arg(
+        required_unless_present = "reproduce_seed",
+        conflicts_with = "reproduce_seed"
+    )]
+    pub input: Option<PathBuf>,
+    /// Run the shipped presets with all three models and write the
+    /// counterparts of the seed's Figs. 3, 4 and 6–9 and the headline table.
+    #[arg(long)]
+    pub reproduce_seed: bool,
+    /// With --reproduce-seed: the folder holding the shipped presets.
+    #[arg(long, default_value = "presets", requires = "reproduce_seed")]
+    pub presets: PathBuf,
+    /// With --reproduce-seed: also rewrite the headline table between the
+    /// markers in this README (e.g. --readme README.md).
+    #[arg(long, requires = "reproduce_seed")]
+    pub readme: Option<PathBuf>,
     /// Output directory.
     #[arg(long)]
     pub out: PathBuf,
@@ -68,7 +84,7 @@ impl Csv {
     }
 }
 
-fn emit(
+pub(crate) fn emit(
     files: &mut Vec<(String, String, Vec<u8>)>,
     name: &str,
     svg: String,
@@ -266,7 +282,9 @@ pub fn figures(a: &FiguresArgs) -> anyhow::Result<()> {
         anyhow::bail!("--scale {} is out of range: allowed (0, 8]", a.scale);
     }
     let mut files = Vec::new();
-    let input = &a.input;
+    let Some(input) = a.input.as_ref() else {
+        return super::reproduce::reproduce_seed(a);
+    };
     if input.is_dir() {
         run_figures(input, a.scale, &mut files)?;
     } else if input.extension().is_some_and(|e| e == "csv") {
@@ -288,24 +306,35 @@ pub fn figures(a: &FiguresArgs) -> anyhow::Result<()> {
             input.display()
         );
     }
+    write_figure_files(&a.out, &files, &[])
+}
+
+/// Writes each figure as NAME.svg and NAME.png (and the extra text files)
+/// into `out`, atomically, and says what it wrote.
+pub(crate) fn write_figure_files(
+    out: &Path,
+    files: &[(String, String, Vec<u8>)],
+    extra: &[(&str, String)],
+) -> anyhow::Result<()> {
     let mut text_files: Vec<(String, String)> = Vec::new();
-    for (name, svg, _) in &files {
+    for (name, svg, _) in files {
         text_files.push((format!("{name}.svg"), svg.clone()));
     }
-    let refs: Vec<(&str, String)> = text_files
+    let mut refs: Vec<(&str, String)> = text_files
         .iter()
         .map(|(n, s)| (n.as_str(), s.clone()))
         .collect();
-    write_outputs(&a.out, &refs)?;
-    for (name, _, png) in &files {
-        let path = a.out.join(format!("{name}.png"));
+    refs.extend(extra.iter().cloned());
+    write_outputs(out, &refs)?;
+    for (name, _, png) in files {
+        let path = out.join(format!("{name}.png"));
         crate::output::write_atomic(&path, png)
             .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", path.display()))?;
     }
     println!(
         "wrote {} figures (SVG and PNG) to {}: {}",
         files.len(),
-        a.out.display(),
+        out.display(),
         files
             .iter()
             .map(|f| f.0.as_str())

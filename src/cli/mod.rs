@@ -4,6 +4,7 @@
 mod bench;
 mod figures;
 mod modes;
+mod reproduce;
 mod run;
 mod sweep;
 mod table;

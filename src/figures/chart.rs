@@ -112,6 +112,20 @@ fn axes(s: &mut String, x_label: &str, y_label: &str) {
 }
 
 fn legend(s: &mut String, labels: &[String]) {
+    if labels.is_empty() {
+        return;
+    }
+    // A translucent white box so the legend stays readable over the lines
+    // (text width estimated at 0.6 em per character of the 14 px font).
+    let longest = labels.iter().map(|l| l.chars().count()).max().unwrap_or(0) as f64;
+    let _ = write!(
+        s,
+        r##"<rect x="{}" y="{}" width="{:.1}" height="{}" fill="white" fill-opacity="0.85" stroke="#bbb"/>"##,
+        LEFT + 6.0,
+        TOP + 4.0,
+        36.0 + 8.4 * longest,
+        20.0 * labels.len() as f64 + 6.0
+    );
     for (i, l) in labels.iter().enumerate() {
         let x = LEFT + 12.0;
         let y = TOP + 18.0 + 20.0 * i as f64;
@@ -303,7 +317,7 @@ pub fn bar_chart(
                 r#"<text x="{:.2}" y="{:.2}" text-anchor="middle" font-size="11">{}</text>"#,
                 x + 0.46 * bw,
                 py(*v) - 4.0,
-                fmt_tick((v * 10.0).round() / 10.0)
+                crate::output::sig(*v, 3)
             );
         }
         let _ = write!(

@@ -1,0 +1,70 @@
+//! `ringlab figures --reproduce-seed`: runs the validation campaign and
+//! writes the seed-figure counterparts (SVG and PNG), `headline.md`, and
+//! optionally the same table into the README between its markers.
+
+use super::figures::{emit, write_figure_files, FiguresArgs};
+use crate::validation::headline::{headline_markdown, README_BEGIN, README_END};
+use crate::validation::seed_figures::seed_figures;
+use crate::validation::{run_campaign, CaseResult};
+use std::path::Path;
+use std::time::Instant;
+
+/// Replaces the text between the README markers with `table`.
+fn splice_readme(path: &Path, table: &str) -> anyhow::Result<()> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| anyhow::anyhow!("{}: cannot read: {e}", path.display()))?;
+    let begin = text.find(README_BEGIN).ok_or_else(|| {
+        anyhow::anyhow!(
+            "{}: no headline-table marker; add the two lines\n{README_BEGIN}\n{README_END}\nwhere the table belongs",
+            path.display()
+        )
+    })?;
+    let after = begin + README_BEGIN.len();
+    let end = text[after..]
+        .find(README_END)
+        .map(|e| e + after)
+        .ok_or_else(|| anyhow::anyhow!("{}: the line {README_END} is missing", path.display()))?;
+    let new = format!("{}\n{}\n{}", &text[..after], table.trim_end(), &text[end..]);
+    crate::output::write_atomic(path, new.as_bytes())
+        .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", path.display()))
+}
+
+/// `ringlab figures --reproduce-seed`.
+pub fn reproduce_seed(a: &FiguresArgs) -> anyhow::Result<()> {
+    if !a.presets.is_dir() {
+        anyhow::bail!(
+            "{}: not a folder of presets (give --presets DIR, the folder with crf450r_motored.toml)",
+            a.presets.display()
+        );
+    }
+    let t0 = Instant::now();
+    eprintln!(
+        "running 15 cases (5 presets × 3 models) from {} ...",
+        a.presets.display()
+    );
+    let report = |c: &CaseResult| {
+        let s = &c.result.summary;
+        eprintln!(
+            "  done {} {}: {} cycles{} ({:.0} s since the start)",
+            c.preset,
+            c.model.as_str(),
+            s.cycles,
+            if s.periodic { "" } else { ", NOT periodic" },
+            t0.elapsed().as_secs_f64()
+        );
+    };
+    let campaign = run_campaign(&a.presets, &report)?;
+    let mut files = Vec::new();
+    for (name, svg) in seed_figures(&campaign) {
+        emit(&mut files, &name, svg, a.scale)?;
+    }
+    let table = headline_markdown(&campaign);
+    write_figure_files(&a.out, &files, &[("headline.md", table.clone())])?;
+    print!("{table}");
+    if let Some(readme) = &a.readme {
+        splice_readme(readme, &table)?;
+        println!("updated the headline table in {}", readme.display());
+    }
+    eprintln!("finished in {:.0} s", t0.elapsed().as_secs_f64());
+    Ok(())
+}

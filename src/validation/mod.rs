@@ -1,0 +1,12 @@
+//! The seed paper's results reproduced by ringlab: the shipped presets run
+//! with the three models ([`campaign`]), the headline numbers beside the
+//! seed's claims ([`headline`]) and the counterparts of the seed's Figs. 3,
+//! 4 and 6–9 ([`seed_figures`]). `ringlab figures --reproduce-seed` drives
+//! it; `tests/validation_headline.rs` checks the committed table against a
+//! fresh run so the README cannot drift from the code.
+
+pub mod campaign;
+pub mod headline;
+pub mod seed_figures;
+
+pub use campaign::{run_campaign, Campaign, CaseResult};

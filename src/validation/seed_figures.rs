@@ -1,0 +1,282 @@
+//! ringlab's counterparts of the seed's figures, as SVG (units in the axis
+//! labels, a legend on every chart): Fig. 3 (motored min film, friction and
+//! power of the three models), Fig. 4 (motored mean |friction| over three
+//! crank windows), Figs. 6–7 (fired, model iii: min film, ring deflection at
+//! the min film, friction and power at 3000–6000 rpm), Fig. 8 (friction and
+//! gas power against speed) and Fig. 9 (ring strain energy and its rate).
+
+use super::campaign::{Campaign, CaseResult};
+use super::headline::{mean_strain_power_w, model_label};
+use crate::figures::{bar_chart, line_chart, BarGroup, Series};
+use crate::model::{Frame, ModelKind};
+
+const X_LABEL: &str = "crank angle (deg, 0 = firing TDC)";
+const X_RANGE: (f64, f64) = (-360.0, 360.0);
+
+fn series(label: String, frames: &[Frame], y: impl Fn(&Frame) -> f64) -> Series {
+    Series {
+        label,
+        points: frames.iter().map(|f| (f.crank_deg, y(f))).collect(),
+    }
+}
+
+fn lambda_lines(sigma_m: f64) -> Vec<(f64, String)> {
+    vec![
+        (3.0 * sigma_m * 1e6, "λ = 3 (mixed below)".into()),
+        (sigma_m * 1e6, "λ = 1 (boundary below)".into()),
+    ]
+}
+
+fn speed_label(c: &CaseResult) -> String {
+    format!("{:.0} rpm", c.speed_rpm)
+}
+
+/// Renames a series drawn exactly under a later one (curves equal to 0.1 %
+/// of the plotted range), so the legend says why it cannot be seen.
+fn mark_hidden(v: &mut [Series]) {
+    let span = v
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.1))
+        .filter(|y| y.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |a, y| {
+            (a.0.min(y), a.1.max(y))
+        });
+    let tol = 1e-3 * (span.1 - span.0).abs();
+    for i in 0..v.len() {
+        for j in (i + 1)..v.len() {
+            let same = v[i].points.len() == v[j].points.len()
+                && v[i]
+                    .points
+                    .iter()
+                    .zip(&v[j].points)
+                    .all(|(a, b)| !(a.1 - b.1).abs().is_nan() && (a.1 - b.1).abs() <= tol);
+            if same {
+                let under = v[j].label.clone();
+                v[i].label = format!("{} (hidden under {under}: the same)", v[i].label);
+                break;
+            }
+        }
+    }
+}
+
+/// Every figure of the campaign as (file stem, SVG text).
+pub fn seed_figures(c: &Campaign) -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    let sigma = c.motored.first().map_or(f64::NAN, |x| x.sigma_m);
+    let mot = |y: &dyn Fn(&Frame) -> f64| -> Vec<Series> {
+        let mut v: Vec<Series> = c
+            .motored
+            .iter()
+            .map(|x| series(model_label(x.model).into(), &x.result.frames, y))
+            .collect();
+        mark_hidden(&mut v);
+        v
+    };
+    out.push((
+        "fig3a_motored_min_film".into(),
+        line_chart(
+            "Motored: smallest film thickness (seed Fig. 3a)",
+            X_LABEL,
+            "minimum film thickness (µm)",
+            &mot(&|f| f.h_min_m * 1e6),
+            X_RANGE,
+            &lambda_lines(sigma),
+        ),
+    ));
+    out.push((
+        "fig3b_motored_friction".into(),
+        line_chart(
+            "Motored: ring friction, positive towards the crankcase (seed Fig. 3b)",
+            X_LABEL,
+            "friction force (N)",
+            &mot(&|f| f.friction_total_n),
+            X_RANGE,
+            &[(0.0, String::new())],
+        ),
+    ));
+    out.push((
+        "fig3c_motored_power".into(),
+        line_chart(
+            "Motored: friction power loss (seed Fig. 3c)",
+            X_LABEL,
+            "friction power (W)",
+            &mot(&|f| f.power_friction_w),
+            X_RANGE,
+            &[],
+        ),
+    ));
+    let windows = ["−45…45°", "−45…0° (compression)", "0…45° (expansion)"];
+    let groups: Vec<BarGroup> = windows
+        .iter()
+        .enumerate()
+        .map(|(i, w)| BarGroup {
+            label: (*w).into(),
+            values: c
+                .motored
+                .iter()
+                .map(|x| {
+                    let s = &x.result.summary;
+                    [
+                        s.mean_abs_friction_m45_45_N,
+                        s.mean_abs_friction_m45_0_N,
+                        s.mean_abs_friction_0_45_N,
+                    ][i]
+                })
+                .collect(),
+        })
+        .collect();
+    let labels: Vec<String> = c
+        .motored
+        .iter()
+        .map(|x| model_label(x.model).into())
+        .collect();
+    out.push((
+        "fig4_motored_mean_friction".into(),
+        bar_chart(
+            "Motored: mean |friction| near firing TDC (seed Fig. 4)",
+            "crank-angle window",
+            "mean |friction| (N)",
+            &labels,
+            &groups,
+        ),
+    ));
+    let full = c.fired_model(ModelKind::Blowby);
+    let sigma_f = full.first().map_or(sigma, |x| x.sigma_m);
+    let fired = |y: &dyn Fn(&Frame) -> f64| -> Vec<Series> {
+        full.iter()
+            .map(|x| series(speed_label(x), &x.result.frames, y))
+            .collect()
+    };
+    out.push((
+        "fig6a_fired_min_film".into(),
+        line_chart(
+            "Fired, model (iii): smallest film thickness (seed Fig. 6a)",
+            X_LABEL,
+            "minimum film thickness (µm)",
+            &fired(&|f| f.h_min_m * 1e6),
+            X_RANGE,
+            &lambda_lines(sigma_f),
+        ),
+    ));
+    out.push((
+        "fig6b_fired_deflection".into(),
+        line_chart(
+            "Fired, model (iii): ring deflection Δ at the smallest film (seed Fig. 6b)",
+            X_LABEL,
+            "deflection Δ (nm, + away from the liner)",
+            &fired(&|f| f.deflection_at_hmin_m * 1e9),
+            X_RANGE,
+            &[(0.0, String::new())],
+        ),
+    ));
+    out.push((
+        "fig7a_fired_friction".into(),
+        line_chart(
+            "Fired, model (iii): ring friction, positive towards the crankcase (seed Fig. 7a)",
+            X_LABEL,
+            "friction force (N)",
+            &fired(&|f| f.friction_total_n),
+            X_RANGE,
+            &[(0.0, String::new())],
+        ),
+    ));
+    out.push((
+        "fig7b_fired_power".into(),
+        line_chart(
+            "Fired, model (iii): friction power loss (seed Fig. 7b)",
+            X_LABEL,
+            "friction power (W)",
+            &fired(&|f| f.power_friction_w),
+            X_RANGE,
+            &[],
+        ),
+    ));
+    let speed_groups = |vals: &dyn Fn(&[CaseResult]) -> Vec<f64>| -> Vec<BarGroup> {
+        c.fired
+            .iter()
+            .filter_map(|row| {
+                row.first().map(|x| BarGroup {
+                    label: speed_label(x),
+                    values: vals(row),
+                })
+            })
+            .collect()
+    };
+    let model_labels: Vec<String> = super::campaign::MODELS
+        .iter()
+        .map(|m| model_label(*m).into())
+        .collect();
+    out.push((
+        "fig8a_friction_power_vs_speed".into(),
+        bar_chart(
+            "Fired: cycle-mean friction power loss (seed Fig. 8a)",
+            "engine speed",
+            "mean friction power (W)",
+            &model_labels,
+            &speed_groups(&|row| {
+                row.iter()
+                    .map(|x| x.result.summary.mean_power_friction_W)
+                    .collect()
+            }),
+        ),
+    ));
+    let blow = |row: &[CaseResult]| row.iter().find(|x| x.model == ModelKind::Blowby).cloned();
+    out.push((
+        "fig8b_gas_power_vs_speed".into(),
+        bar_chart(
+            "Fired, model (iii): cycle-mean gas and friction power loss (seed Fig. 8b)",
+            "engine speed",
+            "mean power loss (W)",
+            &["gas (blow-by)".into(), "friction".into()],
+            &speed_groups(&|row| {
+                blow(row).map_or(vec![f64::NAN; 2], |x| {
+                    vec![
+                        x.result.summary.mean_power_gas_W,
+                        x.result.summary.mean_power_friction_W,
+                    ]
+                })
+            }),
+        ),
+    ));
+    let flex_models = [ModelKind::Flexible, ModelKind::Blowby];
+    let flex_labels: Vec<String> = flex_models.iter().map(|m| model_label(*m).into()).collect();
+    out.push((
+        "fig9a_strain_energy_vs_speed".into(),
+        bar_chart(
+            "Fired: cycle-mean ring in-plane strain energy (seed Fig. 9a)",
+            "engine speed",
+            "mean strain energy (nJ)",
+            &flex_labels,
+            &speed_groups(&|row| {
+                flex_models
+                    .iter()
+                    .map(|m| {
+                        row.iter()
+                            .find(|x| x.model == *m)
+                            .map_or(f64::NAN, |x| x.result.summary.mean_strain_energy_J * 1e9)
+                    })
+                    .collect()
+            }),
+        ),
+    ));
+    out.push((
+        "fig9b_strain_power_vs_speed".into(),
+        bar_chart(
+            "Fired: cycle-mean |dU/dt| of the ring strain energy (seed Fig. 9b)",
+            "engine speed",
+            "mean |dU/dt| (µW)",
+            &flex_labels,
+            &speed_groups(&|row| {
+                flex_models
+                    .iter()
+                    .map(|m| {
+                        row.iter()
+                            .find(|x| x.model == *m)
+                            .map_or(f64::NAN, |x| mean_strain_power_w(&x.result.frames) * 1e6)
+                    })
+                    .collect()
+            }),
+        ),
+    ));
+    out
+}
