@@ -108,7 +108,8 @@ pub fn default_entry() -> PresetEntry {
     }
 }
 
-/// Reads a data file: imported/dropped files first, then the disk.
+/// Reads a data file: imported/dropped files first, then the disk (none on
+/// the web).
 pub fn read_data_file(imported: &BTreeMap<String, String>, path: &Path) -> Result<String, String> {
     let key = path.display().to_string();
     if let Some(t) = imported.get(&key) {
@@ -119,5 +120,19 @@ pub fn read_data_file(imported: &BTreeMap<String, String>, path: &Path) -> Resul
             return Ok(t.clone());
         }
     }
+    read_disk(path)
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn read_disk(path: &Path) -> Result<String, String> {
     std::fs::read_to_string(path).map_err(|e| e.to_string())
+}
+
+#[cfg(target_arch = "wasm32")]
+fn read_disk(path: &Path) -> Result<String, String> {
+    Err(format!(
+        "{}: the browser has no file system (a pressure trace can be \
+         imported: Import pressure CSV…)",
+        path.display()
+    ))
 }
