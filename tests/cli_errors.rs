@@ -275,3 +275,33 @@ fn figures_needs_an_input_or_reproduce_seed() {
     assert!(!ok, "expected failure");
     assert!(err.contains("<INPUT>"), "{err}");
 }
+
+#[test]
+fn reproduce_seed_with_a_readme_lacking_markers_fails_before_running() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let out = tmp.path().join("out");
+    let out_s = out.to_string_lossy().to_string();
+    let readme = tmp.path().join("README.md");
+    std::fs::write(&readme, "# no table markers here\n").expect("write");
+    let readme_s = readme.to_string_lossy().to_string();
+    let (ok, _, err) = ringlab(&[
+        "figures",
+        "--reproduce-seed",
+        "--readme",
+        &readme_s,
+        "--out",
+        &out_s,
+    ]);
+    assert!(!ok, "expected failure");
+    assert!(err.contains(&readme_s), "names the README: {err}");
+    assert!(
+        err.contains("headline-table:begin"),
+        "names the marker: {err}"
+    );
+    assert!(!out.exists(), "nothing written");
+    assert_eq!(
+        std::fs::read_to_string(&readme).expect("read"),
+        "# no table markers here\n",
+        "the README is untouched"
+    );
+}

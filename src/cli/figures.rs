@@ -316,13 +316,11 @@ pub(crate) fn write_figure_files(
     files: &[(String, String, Vec<u8>)],
     extra: &[(&str, String)],
 ) -> anyhow::Result<()> {
-    let mut text_files: Vec<(String, String)> = Vec::new();
-    for (name, svg, _) in files {
-        text_files.push((format!("{name}.svg"), svg.clone()));
-    }
-    let mut refs: Vec<(&str, String)> = text_files
+    let svg_names: Vec<String> = files.iter().map(|f| format!("{}.svg", f.0)).collect();
+    let mut refs: Vec<(&str, String)> = svg_names
         .iter()
-        .map(|(n, s)| (n.as_str(), s.clone()))
+        .zip(files)
+        .map(|(n, f)| (n.as_str(), f.1.clone()))
         .collect();
     refs.extend(extra.iter().cloned());
     write_outputs(out, &refs)?;

@@ -3,28 +3,34 @@
 //! optionally the same table into the README between its markers.
 
 use super::figures::{emit, write_figure_files, FiguresArgs};
-use crate::validation::headline::{headline_markdown, README_BEGIN, README_END};
+use crate::validation::headline::{headline_markdown, readme_block_span, README_BEGIN, README_END};
 use crate::validation::seed_figures::seed_figures;
 use crate::validation::{run_campaign, CaseResult};
 use std::path::Path;
 use std::time::Instant;
 
-/// Replaces the text between the README markers with `table`.
-fn splice_readme(path: &Path, table: &str) -> anyhow::Result<()> {
+/// Reads a README and locates its headline-table block.
+fn read_readme(path: &Path) -> anyhow::Result<(String, std::ops::Range<usize>)> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| anyhow::anyhow!("{}: cannot read: {e}", path.display()))?;
-    let begin = text.find(README_BEGIN).ok_or_else(|| {
+    let span = readme_block_span(&text).map_err(|missing| {
         anyhow::anyhow!(
-            "{}: no headline-table marker; add the two lines\n{README_BEGIN}\n{README_END}\nwhere the table belongs",
+            "{}: the line {missing} is missing; add the two lines\n{README_BEGIN}\n{README_END}\nwhere the table belongs",
             path.display()
         )
     })?;
-    let after = begin + README_BEGIN.len();
-    let end = text[after..]
-        .find(README_END)
-        .map(|e| e + after)
-        .ok_or_else(|| anyhow::anyhow!("{}: the line {README_END} is missing", path.display()))?;
-    let new = format!("{}\n{}\n{}", &text[..after], table.trim_end(), &text[end..]);
+    Ok((text, span))
+}
+
+/// Replaces the text between the README markers with `table`.
+fn splice_readme(path: &Path, table: &str) -> anyhow::Result<()> {
+    let (text, span) = read_readme(path)?;
+    let new = format!(
+        "{}\n{}\n{}",
+        &text[..span.start],
+        table.trim_end(),
+        &text[span.end..]
+    );
     crate::output::write_atomic(path, new.as_bytes())
         .map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", path.display()))
 }
@@ -36,6 +42,11 @@ pub fn reproduce_seed(a: &FiguresArgs) -> anyhow::Result<()> {
             "{}: not a folder of presets (give --presets DIR, the folder with crf450r_motored.toml)",
             a.presets.display()
         );
+    }
+    // A README without its markers fails now, before minutes of solving
+    // and before anything is written.
+    if let Some(readme) = &a.readme {
+        read_readme(readme)?;
     }
     let t0 = Instant::now();
     eprintln!(

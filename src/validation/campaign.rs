@@ -42,18 +42,23 @@ pub struct Campaign {
     pub fired: Vec<Vec<CaseResult>>,
 }
 
+/// The result of `model` among the cases of one preset.
+pub fn find_model(row: &[CaseResult], model: ModelKind) -> Option<&CaseResult> {
+    row.iter().find(|c| c.model == model)
+}
+
 impl Campaign {
     /// The fired results of one model, in ascending speed.
     pub fn fired_model(&self, model: ModelKind) -> Vec<&CaseResult> {
         self.fired
             .iter()
-            .filter_map(|row| row.iter().find(|c| c.model == model))
+            .filter_map(|row| find_model(row, model))
             .collect()
     }
 
     /// The motored result of one model.
     pub fn motored_model(&self, model: ModelKind) -> Option<&CaseResult> {
-        self.motored.iter().find(|c| c.model == model)
+        find_model(&self.motored, model)
     }
 }
 

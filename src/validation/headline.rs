@@ -5,7 +5,7 @@
 //!
 //! Every number is printed with four significant figures ([`sig`]).
 
-use super::campaign::{Campaign, FIRED_PRESETS, MODELS};
+use super::campaign::{find_model, Campaign, FIRED_PRESETS, MODELS};
 use crate::model::{Frame, ModelKind};
 use crate::output::sig;
 use std::fmt::Write as _;
@@ -122,7 +122,7 @@ fn fired_table(c: &Campaign, s: &mut String) {
     );
     let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|");
     for row in &c.fired {
-        let get = |m: ModelKind| row.iter().find(|x| x.model == m);
+        let get = |m: ModelKind| find_model(row, m);
         let Some(full) = get(ModelKind::Blowby) else {
             continue;
         };
@@ -307,11 +307,19 @@ pub fn cases_line() -> String {
     )
 }
 
+/// Where the generated block lies in a README: the byte range between the
+/// end of [`README_BEGIN`] and the start of [`README_END`]; the error names
+/// the marker that is missing.
+pub fn readme_block_span(readme: &str) -> Result<std::ops::Range<usize>, &'static str> {
+    let a = readme.find(README_BEGIN).ok_or(README_BEGIN)? + README_BEGIN.len();
+    let b = readme[a..].find(README_END).ok_or(README_END)? + a;
+    Ok(a..b)
+}
+
 /// The generated block between the README markers, if both are present.
 pub fn readme_block(readme: &str) -> Option<&str> {
-    let a = readme.find(README_BEGIN)? + README_BEGIN.len();
-    let b = readme[a..].find(README_END)? + a;
-    Some(readme[a..b].trim_matches('\n'))
+    let span = readme_block_span(readme).ok()?;
+    Some(readme[span].trim_matches('\n'))
 }
 
 /// Compares two renderings of the table: identical text outside numbers,

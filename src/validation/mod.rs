@@ -9,4 +9,4 @@ pub mod campaign;
 pub mod headline;
 pub mod seed_figures;
 
-pub use campaign::{run_campaign, Campaign, CaseResult};
+pub use campaign::{find_model, run_campaign, Campaign, CaseResult};

@@ -5,7 +5,7 @@
 //! the min film, friction and power at 3000–6000 rpm), Fig. 8 (friction and
 //! gas power against speed) and Fig. 9 (ring strain energy and its rate).
 
-use super::campaign::{Campaign, CaseResult};
+use super::campaign::{find_model, Campaign, CaseResult, MODELS};
 use super::headline::{mean_strain_power_w, model_label};
 use crate::figures::{bar_chart, line_chart, BarGroup, Series};
 use crate::model::{Frame, ModelKind};
@@ -59,9 +59,36 @@ fn mark_hidden(v: &mut [Series]) {
     }
 }
 
+/// A chart against crank angle over the whole cycle, as (file stem, SVG).
+fn crank_chart(
+    name: &str,
+    title: &str,
+    y_label: &str,
+    series: &[Series],
+    hlines: &[(f64, String)],
+) -> (String, String) {
+    (
+        name.into(),
+        line_chart(title, X_LABEL, y_label, series, X_RANGE, hlines),
+    )
+}
+
+/// One value per model of one preset's cases (NaN where a model is absent).
+fn model_values(
+    row: &[CaseResult],
+    models: &[ModelKind],
+    value: impl Fn(&CaseResult) -> f64,
+) -> Vec<f64> {
+    models
+        .iter()
+        .map(|m| find_model(row, *m).map_or(f64::NAN, &value))
+        .collect()
+}
+
 /// Every figure of the campaign as (file stem, SVG text).
 pub fn seed_figures(c: &Campaign) -> Vec<(String, String)> {
     let mut out = Vec::new();
+    let zero_line = [(0.0, String::new())];
     let sigma = c.motored.first().map_or(f64::NAN, |x| x.sigma_m);
     let mot = |y: &dyn Fn(&Frame) -> f64| -> Vec<Series> {
         let mut v: Vec<Series> = c
@@ -72,38 +99,26 @@ pub fn seed_figures(c: &Campaign) -> Vec<(String, String)> {
         mark_hidden(&mut v);
         v
     };
-    out.push((
-        "fig3a_motored_min_film".into(),
-        line_chart(
-            "Motored: smallest film thickness (seed Fig. 3a)",
-            X_LABEL,
-            "minimum film thickness (µm)",
-            &mot(&|f| f.h_min_m * 1e6),
-            X_RANGE,
-            &lambda_lines(sigma),
-        ),
+    out.push(crank_chart(
+        "fig3a_motored_min_film",
+        "Motored: smallest film thickness (seed Fig. 3a)",
+        "minimum film thickness (µm)",
+        &mot(&|f| f.h_min_m * 1e6),
+        &lambda_lines(sigma),
     ));
-    out.push((
-        "fig3b_motored_friction".into(),
-        line_chart(
-            "Motored: ring friction, positive towards the crankcase (seed Fig. 3b)",
-            X_LABEL,
-            "friction force (N)",
-            &mot(&|f| f.friction_total_n),
-            X_RANGE,
-            &[(0.0, String::new())],
-        ),
+    out.push(crank_chart(
+        "fig3b_motored_friction",
+        "Motored: ring friction, positive towards the crankcase (seed Fig. 3b)",
+        "friction force (N)",
+        &mot(&|f| f.friction_total_n),
+        &zero_line,
     ));
-    out.push((
-        "fig3c_motored_power".into(),
-        line_chart(
-            "Motored: friction power loss (seed Fig. 3c)",
-            X_LABEL,
-            "friction power (W)",
-            &mot(&|f| f.power_friction_w),
-            X_RANGE,
-            &[],
-        ),
+    out.push(crank_chart(
+        "fig3c_motored_power",
+        "Motored: friction power loss (seed Fig. 3c)",
+        "friction power (W)",
+        &mot(&|f| f.power_friction_w),
+        &[],
     ));
     let windows = ["−45…45°", "−45…0° (compression)", "0…45° (expansion)"];
     let groups: Vec<BarGroup> = windows
@@ -147,49 +162,33 @@ pub fn seed_figures(c: &Campaign) -> Vec<(String, String)> {
             .map(|x| series(speed_label(x), &x.result.frames, y))
             .collect()
     };
-    out.push((
-        "fig6a_fired_min_film".into(),
-        line_chart(
-            "Fired, model (iii): smallest film thickness (seed Fig. 6a)",
-            X_LABEL,
-            "minimum film thickness (µm)",
-            &fired(&|f| f.h_min_m * 1e6),
-            X_RANGE,
-            &lambda_lines(sigma_f),
-        ),
+    out.push(crank_chart(
+        "fig6a_fired_min_film",
+        "Fired, model (iii): smallest film thickness (seed Fig. 6a)",
+        "minimum film thickness (µm)",
+        &fired(&|f| f.h_min_m * 1e6),
+        &lambda_lines(sigma_f),
     ));
-    out.push((
-        "fig6b_fired_deflection".into(),
-        line_chart(
-            "Fired, model (iii): ring deflection Δ at the smallest film (seed Fig. 6b)",
-            X_LABEL,
-            "deflection Δ (nm, + away from the liner)",
-            &fired(&|f| f.deflection_at_hmin_m * 1e9),
-            X_RANGE,
-            &[(0.0, String::new())],
-        ),
+    out.push(crank_chart(
+        "fig6b_fired_deflection",
+        "Fired, model (iii): ring deflection Δ at the smallest film (seed Fig. 6b)",
+        "deflection Δ (nm, + away from the liner)",
+        &fired(&|f| f.deflection_at_hmin_m * 1e9),
+        &zero_line,
     ));
-    out.push((
-        "fig7a_fired_friction".into(),
-        line_chart(
-            "Fired, model (iii): ring friction, positive towards the crankcase (seed Fig. 7a)",
-            X_LABEL,
-            "friction force (N)",
-            &fired(&|f| f.friction_total_n),
-            X_RANGE,
-            &[(0.0, String::new())],
-        ),
+    out.push(crank_chart(
+        "fig7a_fired_friction",
+        "Fired, model (iii): ring friction, positive towards the crankcase (seed Fig. 7a)",
+        "friction force (N)",
+        &fired(&|f| f.friction_total_n),
+        &zero_line,
     ));
-    out.push((
-        "fig7b_fired_power".into(),
-        line_chart(
-            "Fired, model (iii): friction power loss (seed Fig. 7b)",
-            X_LABEL,
-            "friction power (W)",
-            &fired(&|f| f.power_friction_w),
-            X_RANGE,
-            &[],
-        ),
+    out.push(crank_chart(
+        "fig7b_fired_power",
+        "Fired, model (iii): friction power loss (seed Fig. 7b)",
+        "friction power (W)",
+        &fired(&|f| f.power_friction_w),
+        &[],
     ));
     let speed_groups = |vals: &dyn Fn(&[CaseResult]) -> Vec<f64>| -> Vec<BarGroup> {
         c.fired
@@ -202,25 +201,21 @@ pub fn seed_figures(c: &Campaign) -> Vec<(String, String)> {
             })
             .collect()
     };
-    let model_labels: Vec<String> = super::campaign::MODELS
-        .iter()
-        .map(|m| model_label(*m).into())
-        .collect();
+    let labels_of = |models: &[ModelKind]| -> Vec<String> {
+        models.iter().map(|m| model_label(*m).into()).collect()
+    };
     out.push((
         "fig8a_friction_power_vs_speed".into(),
         bar_chart(
             "Fired: cycle-mean friction power loss (seed Fig. 8a)",
             "engine speed",
             "mean friction power (W)",
-            &model_labels,
+            &labels_of(&MODELS),
             &speed_groups(&|row| {
-                row.iter()
-                    .map(|x| x.result.summary.mean_power_friction_W)
-                    .collect()
+                model_values(row, &MODELS, |x| x.result.summary.mean_power_friction_W)
             }),
         ),
     ));
-    let blow = |row: &[CaseResult]| row.iter().find(|x| x.model == ModelKind::Blowby).cloned();
     out.push((
         "fig8b_gas_power_vs_speed".into(),
         bar_chart(
@@ -229,7 +224,7 @@ pub fn seed_figures(c: &Campaign) -> Vec<(String, String)> {
             "mean power loss (W)",
             &["gas (blow-by)".into(), "friction".into()],
             &speed_groups(&|row| {
-                blow(row).map_or(vec![f64::NAN; 2], |x| {
+                find_model(row, ModelKind::Blowby).map_or(vec![f64::NAN; 2], |x| {
                     vec![
                         x.result.summary.mean_power_gas_W,
                         x.result.summary.mean_power_friction_W,
@@ -239,23 +234,17 @@ pub fn seed_figures(c: &Campaign) -> Vec<(String, String)> {
         ),
     ));
     let flex_models = [ModelKind::Flexible, ModelKind::Blowby];
-    let flex_labels: Vec<String> = flex_models.iter().map(|m| model_label(*m).into()).collect();
     out.push((
         "fig9a_strain_energy_vs_speed".into(),
         bar_chart(
             "Fired: cycle-mean ring in-plane strain energy (seed Fig. 9a)",
             "engine speed",
             "mean strain energy (nJ)",
-            &flex_labels,
+            &labels_of(&flex_models),
             &speed_groups(&|row| {
-                flex_models
-                    .iter()
-                    .map(|m| {
-                        row.iter()
-                            .find(|x| x.model == *m)
-                            .map_or(f64::NAN, |x| x.result.summary.mean_strain_energy_J * 1e9)
-                    })
-                    .collect()
+                model_values(row, &flex_models, |x| {
+                    x.result.summary.mean_strain_energy_J * 1e9
+                })
             }),
         ),
     ));
@@ -265,16 +254,11 @@ pub fn seed_figures(c: &Campaign) -> Vec<(String, String)> {
             "Fired: cycle-mean |dU/dt| of the ring strain energy (seed Fig. 9b)",
             "engine speed",
             "mean |dU/dt| (µW)",
-            &flex_labels,
+            &labels_of(&flex_models),
             &speed_groups(&|row| {
-                flex_models
-                    .iter()
-                    .map(|m| {
-                        row.iter()
-                            .find(|x| x.model == *m)
-                            .map_or(f64::NAN, |x| mean_strain_power_w(&x.result.frames) * 1e6)
-                    })
-                    .collect()
+                model_values(row, &flex_models, |x| {
+                    mean_strain_power_w(&x.result.frames) * 1e6
+                })
             }),
         ),
     ));
