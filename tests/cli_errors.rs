@@ -305,3 +305,39 @@ fn reproduce_seed_with_a_readme_lacking_markers_fails_before_running() {
         "the README is untouched"
     );
 }
+
+#[test]
+fn ring_pressure_distribution_must_stay_positive() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let p = write_preset(tmp.path(), "pear.toml", |t| {
+        t.replace(
+            "modal_damping_ratio = 0.05",
+            "modal_damping_ratio = 0.05\npressure_orders = [2, 3]\npressure_amplitudes = [0.9, 0.5]",
+        )
+    });
+    let line = std::fs::read_to_string(&p)
+        .unwrap()
+        .lines()
+        .position(|l| l.starts_with("pressure_amplitudes"))
+        .unwrap()
+        + 1;
+    expect_error(
+        &p,
+        &[],
+        &[
+            &format!("pear.toml:{line}"),
+            "ring.pressure_amplitudes = [0.9, 0.5]",
+            "lowest pressure -0.14 of the mean",
+            "1 + Σ a_n cos nθ ≥ 0.05 all round the ring",
+        ],
+    );
+    expect_error(
+        &p,
+        &["--set", "ring.pressure_orders=[1, 3]"],
+        &[
+            "--set ring.pressure_orders",
+            "ring.pressure_orders = 1",
+            "allowed integers 2 … 12",
+        ],
+    );
+}

@@ -134,6 +134,26 @@ pub fn doc(key: &str) -> (&'static str, &'static str) {
             "Tangential tension",
             "Optional: tangential tension F_t; p_e = 2 F_t / (B b).",
         ),
+        "ring.pressure_orders" => (
+            "Pressure orders n",
+            "Fourier orders (2…12) of the installed contact pressure p_e(θ) = p̄_e (1 + Σ a_n cos nθ), θ from the gap; empty: uniform pressure. Only the flexible ring resolves it.",
+        ),
+        "ring.pressure_amplitudes" => (
+            "Pressure amplitudes a_n",
+            "Relative amplitudes a_n (fractions of the mean p̄_e), one per order; 1 + Σ a_n cos nθ must stay ≥ 0.05.",
+        ),
+        "liner.out_of_round_orders" => (
+            "Out-of-round orders n",
+            "Fourier orders (2…12) of the bore radius deviation Σ a_n cos(nθ − φ_n), θ from the ring gap.",
+        ),
+        "liner.out_of_round_amplitudes_um" => (
+            "Out-of-round amplitudes",
+            "Radius amplitudes a_n, one per order.",
+        ),
+        "liner.out_of_round_phases_deg" => (
+            "Out-of-round phases",
+            "Phases φ_n, one per order (or none: all zero).",
+        ),
         "liner.youngs_modulus_gpa" => ("Liner Young's modulus", "Elastic modulus E1 of the liner."),
         "liner.poisson" => (
             "Liner Poisson's ratio",

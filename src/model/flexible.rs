@@ -2,16 +2,20 @@
 //!
 //! The ring is the free–free curved beam of `physics::ring` (C¹ curved-beam
 //! finite elements over the arc outside the end gap, modal superposition of
-//! the 3 rigid-body and the lowest flexible modes, Newmark average
-//! acceleration). The film is solved at every node ("station") of the ring
+//! the 3 rigid-body and the lowest flexible modes, Newmark's method with a
+//! little numerical dissipation, [`NEWMARK_DISSIPATION`]). The film is solved at every node ("station") of the ring
 //! mesh, with the local clearance
 //!
 //! ```text
 //! c(θ) = h_m + Δ(θ),   Δ = −(u − ū)   (u outward, ū its mean over the arc)
 //! ```
 //!
-//! and the radial load per unit length f_R(θ) = (p_e + P_back) b − w_h − w_a
-//! drives the ring. h_m follows from the global balance (the ring's mean
+//! and the radial load per unit length f_R(θ) = (p_e(θ) + P_back) b − w_h − w_a
+//! drives the ring. p_e(θ) = p̄_e (1 + Σ a_n cos n θ) is the installed
+//! contact pressure of the ring's free shape (uniform for the
+//! uniform-pressure ring, PHYSICS.md §7); the round installed ring is the
+//! reference state, so its pre-stress balances p_e(θ) exactly in a rigid
+//! round bore and only departures from that load deflect it. h_m follows from the global balance (the ring's mean
 //! radial motion, with its inertia), the deflection from the ring's
 //! dynamics.
 //!
@@ -19,7 +23,8 @@
 //!
 //! A joint Newton iteration: the films at all stations are solved at the
 //! current (h_m, u); each returns its stiffness k_j = −∂(w_h + w_a)/∂c
-//! (including the squeeze through Newmark's ċ = (2/Δt)(c − c_old) − ċ_old).
+//! (including the squeeze through Newmark's velocity update,
+//! [`ModalRing::newmark_velocity`]).
 //! h_m is corrected by the global Newton step, and the ring is re-stepped
 //! from its start-of-step state with the loads linearised about the current
 //! iterate (k_j as a restoring foundation). The step is accepted when the
@@ -41,6 +46,17 @@ use crate::physics::ring::{
 /// Coupling tolerance on the relative change of load and deflection.
 pub const COUPLING_TOL: f64 = 1e-4;
 const MAX_COUPLING_ITERATIONS: u32 = 200;
+
+/// Numerical dissipation α of the ring's Newmark integration (γ = ½ + α,
+/// β = (1 + α)²/4). On the film the ring's modes sit at ≈ 9 kHz and above
+/// (film stiffness ~1e8 N/m² over m' ≈ 0.03 kg/m) while a 1° crank step at
+/// 2000 rpm resolves 6 kHz at most; average acceleration (α = 0) would keep
+/// any oscillation of those modes — from the start-up or the coupling
+/// iteration's tolerance — ringing step to step for ever (its spectral
+/// radius tends to 1 as ω Δt → ∞) and the reported strain energy would
+/// carry it. α = 0.1 damps them within a few tens of steps; the quasi-static
+/// deflection, which is what the film sees, is unchanged.
+pub const NEWMARK_DISSIPATION: f64 = 0.1;
 
 /// Flexible modes retained in the modal model.
 pub const RETAINED_FLEXIBLE_MODES: usize = 16;
@@ -67,6 +83,10 @@ pub struct FlexibleRing {
     rigid: bool,
     /// Bore radius deviation at the stations, mean removed (m).
     bore_gap: Vec<f64>,
+    /// Departure of the installed elastic load from its mean at the
+    /// stations, p̄_e b (Σ a_n cos n θ_j − mean) (N/m): zero for the
+    /// uniform-pressure ring.
+    elastic_extra: Vec<f64>,
     stations: Vec<Conjunction>,
     modal: ModalRing,
     state: ModalState,
@@ -80,6 +100,7 @@ pub struct FlexibleRing {
     u: Vec<f64>,
     u_old: Vec<f64>,
     udot_old: Vec<f64>,
+    uddot_old: Vec<f64>,
     u_new: Vec<f64>,
     k: Vec<f64>,
     load: Vec<f64>,
@@ -99,6 +120,8 @@ impl FlexibleRing {
             .lowest_modes(n_flex)
             .map_err(|e| SolveError::Ring(e.to_string()))?;
         let modal = ModalRing::new(&model, &modes, n_flex, p.ring.modal_damping_ratio)
+            .and_then(|m| m.with_numerical_dissipation(NEWMARK_DISSIPATION))
+            .map(|m| m.without_mean_radial_motion())
             .map_err(|e| SolveError::Ring(e.to_string()))?;
         let base = Conjunction::new(
             p.numerics.nodes_x,
@@ -114,9 +137,13 @@ impl FlexibleRing {
         let theta = model.stations();
         let raw: Vec<f64> = theta.iter().map(|&t| p.bore_deviation_m(t)).collect();
         let mean_raw = raw.iter().zip(&trib).map(|(a, l)| a * l).sum::<f64>() / total_len;
+        let shape: Vec<f64> = theta.iter().map(|&t| p.ring.pressure_shape(t)).collect();
+        let mean_shape = shape.iter().zip(&trib).map(|(a, l)| a * l).sum::<f64>() / total_len;
+        let pe_b = p.ring.elastic_pressure_pa * p.ring.face_width_m;
         Ok(Self {
             rigid,
             bore_gap: raw.iter().map(|v| v - mean_raw).collect(),
+            elastic_extra: shape.iter().map(|v| pe_b * (v - mean_shape)).collect(),
             stations: vec![base; n],
             next: state.clone(),
             ws: modal.workspace(),
@@ -130,6 +157,7 @@ impl FlexibleRing {
             u: vec![0.0; n],
             u_old: vec![0.0; n],
             udot_old: vec![0.0; n],
+            uddot_old: vec![0.0; n],
             u_new: vec![0.0; n],
             k: vec![0.0; n],
             load: vec![0.0; n],
@@ -143,6 +171,23 @@ impl FlexibleRing {
     /// Station angles θ (rad), θ = 0 at the middle of the end gap.
     pub fn stations_theta_rad(&self) -> &[f64] {
         &self.theta
+    }
+
+    /// The film loads at the stations after the last step (N/m, and their
+    /// clearance derivatives).
+    pub fn station_loads(&self) -> &[StationLoads] {
+        &self.loads
+    }
+
+    /// Circumferential length each station stands for (m).
+    pub fn tributary_lengths_m(&self) -> &[f64] {
+        &self.trib
+    }
+
+    /// Departure of the installed elastic load from its mean at the
+    /// stations (N/m).
+    pub fn elastic_load_departure_n_per_m(&self) -> &[f64] {
+        &self.elastic_extra
     }
 
     /// Face nodes (m).
@@ -195,8 +240,15 @@ impl FlexibleRing {
         self.modal
             .radial_velocity_into(&self.state, &mut self.udot_old)
             .map_err(|e| SolveError::Ring(e.to_string()))?;
-        self.u.copy_from_slice(&self.u_old);
+        self.modal
+            .radial_acceleration_into(&self.state, &mut self.uddot_old)
+            .map_err(|e| SolveError::Ring(e.to_string()))?;
+        // Predict the deflection from the ring's velocity (first-order
+        // extrapolation): fewer coupling iterations than starting from u_old.
         let n = self.u.len();
+        for j in 0..n {
+            self.u[j] = self.u_old[j] + dt * self.udot_old[j];
+        }
         // Start from a clearance that leaves a film at the tightest station.
         let ubar0 = self.mean(&self.u);
         let offset0 = (0..n)
@@ -209,14 +261,26 @@ impl FlexibleRing {
         // whose film had no finite pressure, regained after a good one.
         let mut damp: f64 = 1.0;
         let mut converged = false;
+        let mut full_rheology = false;
         let mut iterations = 0;
         let mut last_reason = String::new();
         for it in 1..=MAX_COUPLING_ITERATIONS {
             iterations = it;
             let ubar = self.mean(&self.u);
             let udot: Vec<f64> = (0..n)
-                .map(|j| 2.0 / dt * (self.u[j] - self.u_old[j]) - self.udot_old[j])
+                .map(|j| {
+                    self.modal
+                        .newmark_velocity(
+                            dt,
+                            self.u[j],
+                            self.u_old[j],
+                            self.udot_old[j],
+                            self.uddot_old[j],
+                        )
+                        .0
+                })
                 .collect();
+            let dudot_du = self.modal.newmark_velocity(dt, 0.0, 0.0, 0.0, 0.0).1;
             let udotbar = self.mean(&udot);
             self.states.clear();
             for j in 0..n {
@@ -224,7 +288,7 @@ impl FlexibleRing {
                 self.states.push(StationState {
                     clearance_m: c,
                     squeeze_m_s: rates.velocity(h) - (udot[j] - udotbar),
-                    dsqueeze_dclearance_1_s: 2.0 / dt,
+                    dsqueeze_dclearance_1_s: dudot_du,
                     sliding_m_s: ctx.sliding_m_s,
                     p_top_pa: bc.p_top_pa,
                     p_bot_pa: bc.p_bot_pa,
@@ -232,10 +296,10 @@ impl FlexibleRing {
                     rheology: ctx.rheology,
                     piezo: self.rc.piezo,
                     // Lagged rheology (one Newton update per coupling
-                    // iteration); converged at every evaluation should the
-                    // coupling linger (an active-set flip-flop between lagged
-                    // iterations).
-                    rheology_iterations: if it <= 8 { 1 } else { 0 },
+                    // iteration); converged at every evaluation once the
+                    // coupling has converged, or should it linger (an
+                    // active-set flip-flop between lagged iterations).
+                    rheology_iterations: if it <= 8 && !full_rheology { 1 } else { 0 },
                 });
             }
             match solve_stations(&mut self.stations, &self.states, &mut self.loads) {
@@ -274,7 +338,7 @@ impl FlexibleRing {
                 let l = &self.loads[j];
                 let w = l.w_hydro + l.w_asperity;
                 self.k[j] = (-(l.dw_hydro + l.dw_asperity)).max(0.0);
-                r += self.trib[j] * (applied - w);
+                r += self.trib[j] * (applied + self.elastic_extra[j] - w);
                 dr += self.trib[j] * self.k[j];
                 total += self.trib[j] * w;
                 settled &= l.film.rheology_change < 1e-6;
@@ -291,7 +355,9 @@ impl FlexibleRing {
             let c_min = (h + offset).max(1e-9);
             let h_new = (h + dh).max(0.2 * c_min - offset).min(5.0 * c_min - offset);
             for j in 0..n {
-                let f = applied - self.loads[j].w_hydro - self.loads[j].w_asperity;
+                let f = applied + self.elastic_extra[j]
+                    - self.loads[j].w_hydro
+                    - self.loads[j].w_asperity;
                 self.load[j] = f + self.k[j] * (h_new - h) + self.k[j] * self.u[j];
             }
             if self.rigid {
@@ -326,6 +392,10 @@ impl FlexibleRing {
                 .zip(&self.u)
                 .map(|(a, b)| ((a - ubar_new) - (b - ubar)).abs())
                 .fold(0.0, f64::max);
+            // The mean ū does not reach the film but it is the ring's
+            // breathing (hoop) deformation, whose strain energy is reported:
+            // it converges too.
+            let du = du.max((ubar_new - ubar).abs());
             let du_rel = du / dmax.max(0.01 * h);
             let dl_rel = ((total - prev_total) / total).abs();
             // The joint iteration converges linearly; the global balance is
@@ -338,10 +408,14 @@ impl FlexibleRing {
                 dl_rel,
                 du_rel
             );
-            if balanced && du_rel < COUPLING_TOL && dl_rel < COUPLING_TOL && settled {
+            let coupled = balanced && du_rel < COUPLING_TOL && dl_rel < COUPLING_TOL;
+            if coupled && settled {
                 converged = true;
                 break;
             }
+            // Coupled but the lagged rheology still moving: converge it at
+            // the next evaluation instead of one update per iteration.
+            full_rheology |= coupled;
             prev_total = total;
             // Under-relax when the update would close any station's film by
             // more than 5× in one iteration (a violent first step, say).

@@ -93,7 +93,14 @@ pub struct RingParams {
     /// Density ρ2 (kg/m³).
     pub density_kg_m3: f64,
     /// Elastic (tension) pressure p_e (Pa): from the gaps, or set directly.
+    /// With a pressure distribution this is its circumferential mean p̄_e.
     pub elastic_pressure_pa: f64,
+    /// Installed contact-pressure distribution of a ring whose free shape
+    /// is not the uniform-pressure one: Fourier terms (order n, relative
+    /// amplitude a_n) of p_e(θ) = p̄_e (1 + Σ a_n cos n θ), θ from the gap.
+    /// Empty: uniform pressure. Only the flexible ring resolves it; the
+    /// rigid ring (one station) carries the mean.
+    pub pressure_fourier: Vec<(u32, f64)>,
     /// Modal damping ratio of the flexible modes (−).
     pub modal_damping_ratio: f64,
 }
@@ -102,6 +109,15 @@ impl RingParams {
     /// Centroid radius R2 = B/2 − d/2 (m).
     pub fn centroid_radius_m(&self, bore_m: f64) -> f64 {
         0.5 * bore_m - 0.5 * self.radial_thickness_m
+    }
+
+    /// Relative departure of the installed contact pressure from its mean,
+    /// Σ a_n cos n θ (−), at ring angle θ (rad) from the gap.
+    pub fn pressure_shape(&self, theta_rad: f64) -> f64 {
+        self.pressure_fourier
+            .iter()
+            .map(|&(n, a)| a * (n as f64 * theta_rad).cos())
+            .sum()
     }
 
     /// Mass per unit circumferential length m' = ρ2 b d (kg/m).

@@ -71,6 +71,12 @@ pub struct RingSection {
     /// Optional: set the tangential tension F_t (p_e = 2 F_t / (B b)).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tangential_tension_n: Option<f64>,
+    /// Installed contact-pressure distribution of the ring's free shape:
+    /// Fourier orders n of p_e(θ) = p̄_e (1 + Σ a_n cos n θ), θ from the
+    /// gap (empty: the uniform-pressure ring).
+    pub pressure_orders: Vec<i64>,
+    /// Their relative amplitudes a_n (−, fractions of the mean p̄_e).
+    pub pressure_amplitudes: Vec<f64>,
 }
 
 impl Default for RingSection {
@@ -89,6 +95,8 @@ impl Default for RingSection {
             modal_damping_ratio: 0.05,
             elastic_pressure_mpa: None,
             tangential_tension_n: None,
+            pressure_orders: vec![],
+            pressure_amplitudes: vec![],
         }
     }
 }

@@ -208,6 +208,68 @@ fn pressure_trace_csv(shown: &str, t: &Table2) -> Result<CylinderPressure, Prese
 
 /// Validates a loaded preset and converts it to SI parameters, reading data
 /// files through `reader`.
+/// `ring.pressure_orders` / `ring.pressure_amplitudes`: the Fourier terms
+/// (order, relative amplitude) of the installed contact-pressure
+/// distribution p_e(θ) = p̄_e (1 + Σ a_n cos n θ). Orders 2…12 (order 1
+/// would be a net radial force on a ring held only by the bore); the
+/// distribution must stay positive over the ring's arc (a ring face that
+/// lifts off the bore has no contact pressure to give).
+fn pressure_distribution(
+    c: &Checker<'_>,
+    r: &crate::preset::schema::RingSection,
+    gap_angle_rad: f64,
+) -> Result<Vec<(u32, f64)>, PresetError> {
+    let n_terms = r.pressure_orders.len();
+    if r.pressure_amplitudes.len() != n_terms {
+        return Err(c.fail(
+            "ring.pressure_amplitudes",
+            format!("{} values", r.pressure_amplitudes.len()),
+            format!("one amplitude per entry of ring.pressure_orders ({n_terms})"),
+        ));
+    }
+    let mut terms = Vec::with_capacity(n_terms);
+    for i in 0..n_terms {
+        let n = c.int_range("ring.pressure_orders", r.pressure_orders[i], 2, 12)?;
+        if terms.iter().any(|&(m, _)| m as usize == n) {
+            return Err(c.fail("ring.pressure_orders", n, "each order at most once"));
+        }
+        let a = c.range(
+            "ring.pressure_amplitudes",
+            r.pressure_amplitudes[i],
+            -0.9,
+            0.9,
+            false,
+            "(fraction of the mean pressure)",
+        )?;
+        terms.push((n as u32, a));
+    }
+    // Positive over the arc θ_g/2 … 2π − θ_g/2, checked on a grid far finer
+    // than order 12 varies.
+    let lo = 0.5 * gap_angle_rad;
+    let hi = 2.0 * std::f64::consts::PI - lo;
+    let samples = 2000;
+    let min = (0..=samples)
+        .map(|k| {
+            let t = lo + (hi - lo) * k as f64 / samples as f64;
+            1.0 + terms
+                .iter()
+                .map(|&(n, a)| a * (n as f64 * t).cos())
+                .sum::<f64>()
+        })
+        .fold(f64::INFINITY, f64::min);
+    if min < 0.05 {
+        return Err(c.fail(
+            "ring.pressure_amplitudes",
+            format!(
+                "{:?} (lowest pressure {:.2} of the mean)",
+                r.pressure_amplitudes, min
+            ),
+            "amplitudes that keep 1 + Σ a_n cos nθ ≥ 0.05 all round the ring",
+        ));
+    }
+    Ok(terms)
+}
+
 pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Params, PresetError> {
     let c = Checker { lp };
     let f = &lp.file;
@@ -361,6 +423,7 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
             }
         }
     };
+    let pressure_fourier = pressure_distribution(&c, r, closed_mm * 1e-3 / r2)?;
     let ring = RingParams {
         face_width_m: b_m,
         radial_thickness_m: d_m,
@@ -371,6 +434,7 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
         poisson: nu2,
         density_kg_m3: rho2,
         elastic_pressure_pa: p_e,
+        pressure_fourier,
         modal_damping_ratio: c.range(
             "ring.modal_damping_ratio",
             r.modal_damping_ratio,

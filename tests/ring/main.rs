@@ -7,6 +7,7 @@ mod foundation_stiffness;
 mod gapped_mode_convergence;
 mod hoppe_frequencies;
 mod input_validation;
+mod modal_options;
 mod modal_vs_static;
 mod pinched_ring;
 mod rigid_body_modes;

@@ -84,6 +84,12 @@ pub enum RingError {
         /// The offending value (–).
         value: f64,
     },
+    /// Newmark's numerical dissipation α must lie in [0, 0.5].
+    #[error("numerical dissipation alpha must lie in [0, 0.5], got {value}")]
+    InvalidNumericalDissipation {
+        /// The offending value (–).
+        value: f64,
+    },
     /// The time step must be finite and > 0.
     #[error("dt_s must be finite and > 0, got {value}")]
     InvalidTimeStep {

@@ -26,6 +26,11 @@
 //!   q_{n+1} = q̃ + Δt²/4 q̈_{n+1},   q̇_{n+1} = ṽ + Δt/2 q̈_{n+1}.
 //! Unconditionally stable, second order, no numerical damping; for an
 //! undamped, unloaded system it conserves ½q̇ᵀq̇ + ½qᵀ(Λ + K_f)q exactly.
+//! [`ModalRing::with_numerical_dissipation`] selects the general member
+//! (γ = ½ + α, β = (1 + α)²/4: q̃ = q_n + Δt q̇_n + (½ − β) Δt² q̈_n,
+//! ṽ = q̇_n + (1 − γ) Δt q̈_n, and γ Δt, β Δt² in place of Δt/2, Δt²/4),
+//! which the coupled film–ring solver uses to damp the modes its crank step
+//! cannot resolve.
 //! The m × m system is solved by an in-place Cholesky factorisation.
 
 use super::assembly::RingModel;
@@ -58,6 +63,7 @@ pub struct ModalWorkspace {
     g_station: Vec<f64>,
     w_station: Vec<f64>,
     w_phi: Vec<f64>,
+    constraint: Vec<f64>,
 }
 
 /// Reduced (modal) ring: the 3 rigid-body modes and the lowest
@@ -78,6 +84,12 @@ pub struct ModalRing {
     phi_w: Vec<f64>,
     tributary_m: Vec<f64>,
     damping_ratio: f64,
+    /// Newmark parameters γ and β (½ and ¼: average acceleration).
+    gamma: f64,
+    beta: f64,
+    /// With [`ModalRing::without_mean_radial_motion`]: g = Φ_uᵀ ℓ / Σℓ, the
+    /// modal row of the mean radial displacement ū = gᵀ q, held at zero.
+    mean_radial: Option<Vec<f64>>,
 }
 
 fn check_len(name: &'static str, found: usize, expected: usize) -> Result<(), RingError> {
@@ -124,10 +136,10 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
-/// In-place Cholesky of the lower triangle of the row-major m × m matrix `s`
-/// followed by the solve of s x = b (x overwrites b). Err(pivot) when s is
-/// not positive definite.
-fn cholesky_solve_in_place(s: &mut [f64], m: usize, b: &mut [f64]) -> Result<(), usize> {
+/// In-place Cholesky factorisation of the lower triangle of the row-major
+/// m × m matrix `s` (s = L Lᵀ, L overwrites the lower triangle). Err(pivot)
+/// when s is not positive definite.
+fn cholesky_factor_in_place(s: &mut [f64], m: usize) -> Result<(), usize> {
     for j in 0..m {
         let row_j = &s[j * m..j * m + j];
         let d = s[j * m + j] - dot(row_j, row_j);
@@ -143,6 +155,12 @@ fn cholesky_solve_in_place(s: &mut [f64], m: usize, b: &mut [f64]) -> Result<(),
             row_i[j] = (row_i[j] - dot(&row_i[..j], row_j)) / d;
         }
     }
+    Ok(())
+}
+
+/// Solves L Lᵀ x = b with the factor of [`cholesky_factor_in_place`]
+/// (x overwrites b).
+fn cholesky_solve_factored(s: &[f64], m: usize, b: &mut [f64]) {
     for i in 0..m {
         let row = &s[i * m..i * m + i + 1];
         b[i] = (b[i] - dot(&row[..i], &b[..i])) / row[i];
@@ -154,7 +172,6 @@ fn cholesky_solve_in_place(s: &mut [f64], m: usize, b: &mut [f64]) -> Result<(),
         }
         b[i] = v / s[i * m + i];
     }
-    Ok(())
 }
 
 impl ModalRing {
@@ -223,7 +240,60 @@ impl ModalRing {
             phi_w,
             tributary_m: modes.tributary_m().to_vec(),
             damping_ratio,
+            gamma: 0.5,
+            beta: 0.25,
+            mean_radial: None,
         })
+    }
+
+    /// The same ring with its mean radial displacement ū (tributary-length
+    /// weighted over the stations) held at zero by a Lagrange multiplier, a
+    /// uniform radial pressure on the ring. For the coupled film model,
+    /// where the mean radial motion is the clearance h_m's, carried by the
+    /// global force balance with the ring's mass: without it the ring
+    /// would carry that motion twice, and on a gapped ring the
+    /// near-uniform gap-opening modes (a few hundred Hz, unrestrained by a
+    /// film that sees only Δ = −(u − ū)) would drift with whatever mean
+    /// imbalance the balance tolerance leaves.
+    pub fn without_mean_radial_motion(mut self) -> Self {
+        let m = self.n_modes;
+        let total: f64 = self.tributary_m.iter().sum();
+        let mut g = vec![0.0; m];
+        for (j, ell) in self.tributary_m.iter().enumerate() {
+            for (i, gi) in g.iter_mut().enumerate() {
+                *gi += ell * self.phi_u[j * m + i] / total;
+            }
+        }
+        self.mean_radial = Some(g);
+        self
+    }
+
+    /// The same ring stepped by the dissipative member of Newmark's family,
+    /// γ = ½ + α, β = (1 + α)²/4 (α ≥ 0; α = 0 is average acceleration).
+    /// Still unconditionally stable; modes far above what the step resolves
+    /// (ω Δt ≫ 1) are damped at a rate set by α instead of ringing for
+    /// ever, at the price of first-order accuracy (numerical damping ratio
+    /// ≈ α ω Δt / 2 on the resolved modes).
+    pub fn with_numerical_dissipation(mut self, alpha: f64) -> Result<Self, RingError> {
+        if !(alpha.is_finite() && (0.0..=0.5).contains(&alpha)) {
+            return Err(RingError::InvalidNumericalDissipation { value: alpha });
+        }
+        self.gamma = 0.5 + alpha;
+        self.beta = 0.25 * (1.0 + alpha) * (1.0 + alpha);
+        Ok(self)
+    }
+
+    /// Newmark's velocity at the end of a step from the displacement there,
+    /// v₁ = γ/(β Δt) (u₁ − u₀) + (1 − γ/β) v₀ + Δt (1 − γ/(2β)) a₀, and
+    /// its derivative ∂v₁/∂u₁ = γ/(β Δt) (1/s): what a station's squeeze
+    /// film sees of the ring's motion, consistent with [`Self::step_into`].
+    pub fn newmark_velocity(&self, dt_s: f64, u1: f64, u0: f64, v0: f64, a0: f64) -> (f64, f64) {
+        let (g, b) = (self.gamma, self.beta);
+        let dv_du = g / (b * dt_s);
+        (
+            dv_du * (u1 - u0) + (1.0 - g / b) * v0 + dt_s * (1.0 - 0.5 * g / b) * a0,
+            dv_du,
+        )
     }
 
     /// Number of retained modes m (3 rigid + flexible).
@@ -269,6 +339,7 @@ impl ModalRing {
             g_station: vec![0.0; self.n_stations],
             w_station: vec![0.0; self.n_stations],
             w_phi: vec![0.0; m * self.n_stations],
+            constraint: vec![0.0; m],
         }
     }
 
@@ -399,18 +470,22 @@ impl ModalRing {
         check_len("workspace", ws.w_phi.len(), m * n_st)?;
         check_len("workspace", ws.rhs.len(), m)?;
 
-        let half_dt = 0.5 * dt_s;
-        let quarter_dt2 = 0.25 * dt_s * dt_s;
+        // Newmark weights γ Δt and β Δt² (½ Δt and ¼ Δt² for average
+        // acceleration).
+        let gamma_dt = self.gamma * dt_s;
+        let beta_dt2 = self.beta * dt_s * dt_s;
         // Predictors.
         for i in 0..m {
-            ws.q_pred[i] = state.q[i] + dt_s * state.qdot[i] + quarter_dt2 * state.qddot[i];
-            ws.v_pred[i] = state.qdot[i] + half_dt * state.qddot[i];
+            ws.q_pred[i] = state.q[i]
+                + dt_s * state.qdot[i]
+                + (0.5 - self.beta) * dt_s * dt_s * state.qddot[i];
+            ws.v_pred[i] = state.qdot[i] + (1.0 - self.gamma) * dt_s * state.qddot[i];
         }
         // Diagonal (modal) part of the system and right-hand side.
         ws.system.fill(0.0);
         for i in 0..m {
             ws.system[i * m + i] =
-                1.0 + half_dt * self.modal_damping[i] + quarter_dt2 * self.omega_sq[i];
+                1.0 + gamma_dt * self.modal_damping[i] + beta_dt2 * self.omega_sq[i];
             ws.rhs[i] = -self.modal_damping[i] * ws.v_pred[i] - self.omega_sq[i] * ws.q_pred[i];
         }
         // Station part: loads and foundation (lumped, trapezoidal weights),
@@ -440,7 +515,7 @@ impl ModalRing {
             let k = foundation_n_per_m2[j];
             let c = foundation_damping[j];
             ws.g_station[j] = ell * (load_n_per_m[j] - k * ws.u_station[j] - c * ws.v_station[j]);
-            ws.w_station[j] = ell * (half_dt * c + quarter_dt2 * k);
+            ws.w_station[j] = ell * (gamma_dt * c + beta_dt2 * k);
         }
         for i in 0..m {
             ws.rhs[i] += dot(&self.phi_u_t[i * n_st..(i + 1) * n_st], &ws.g_station);
@@ -463,13 +538,25 @@ impl ModalRing {
                 }
             }
         }
-        cholesky_solve_in_place(&mut ws.system, m, &mut ws.rhs)
+        cholesky_factor_in_place(&mut ws.system, m)
             .map_err(|pivot| RingError::ModalSystemNotPositiveDefinite { pivot })?;
+        cholesky_solve_factored(&ws.system, m, &mut ws.rhs);
+        if let Some(g) = &self.mean_radial {
+            // Lagrange multiplier μ of gᵀ q_{n+1} = 0: q̈ = S⁻¹(F + g μ),
+            // gᵀ(q̃ + β Δt² q̈) = 0.
+            ws.constraint.copy_from_slice(g);
+            cholesky_solve_factored(&ws.system, m, &mut ws.constraint);
+            let g_y = dot(g, &ws.constraint);
+            let mu = -(dot(g, &ws.q_pred) / beta_dt2 + dot(g, &ws.rhs)) / g_y;
+            for (a, y) in ws.rhs.iter_mut().zip(&ws.constraint) {
+                *a += mu * y;
+            }
+        }
         for i in 0..m {
             let a = ws.rhs[i];
             out.qddot[i] = a;
-            out.q[i] = ws.q_pred[i] + quarter_dt2 * a;
-            out.qdot[i] = ws.v_pred[i] + half_dt * a;
+            out.q[i] = ws.q_pred[i] + beta_dt2 * a;
+            out.qdot[i] = ws.v_pred[i] + gamma_dt * a;
         }
         Ok(())
     }
@@ -527,6 +614,16 @@ impl ModalRing {
         out: &mut [f64],
     ) -> Result<(), RingError> {
         self.station_field_into(&self.phi_u, &state.qdot, out)
+    }
+
+    /// Radial acceleration ü(θ_j) at the stations (m/s², outward positive),
+    /// into `out`.
+    pub fn radial_acceleration_into(
+        &self,
+        state: &ModalState,
+        out: &mut [f64],
+    ) -> Result<(), RingError> {
+        self.station_field_into(&self.phi_u, &state.qddot, out)
     }
 
     /// Tangential displacement w(θ_j) at the stations (m, towards
