@@ -1,9 +1,10 @@
 //! Benchmarks (divan): one Reynolds + contact solve at the default grid, and
-//! one rigid-ring engine cycle on the shipped motored preset.
-//! Run with `cargo bench`.
+//! one engine cycle of the rigid ring and of the flexible ring (uniform
+//! pressure, as shipped, and with a non-uniform installed pressure) on the
+//! shipped motored preset. Run with `cargo bench`.
 
 use ringlab::model::bench_case::mid_stroke_station as station;
-use ringlab::model::{CycleStepper, Params, StepStatus};
+use ringlab::model::{CycleStepper, ModelKind, Params, StepStatus};
 use ringlab::preset::{load_preset, to_params};
 
 fn main() {
@@ -38,11 +39,9 @@ fn reynolds_solve_warm(bencher: divan::Bencher) {
     bencher.bench_local(|| divan::black_box(conj.evaluate(&st).expect("solve")));
 }
 
-/// One periodic rigid-ring cycle (720 steps at 1°), continuing from a
-/// converged cycle.
-#[divan::bench(sample_count = 20)]
-fn rigid_cycle(bencher: divan::Bencher) {
-    let mut p = params();
+/// One periodic cycle (720 steps at 1°) of `p`, continuing from two
+/// converged cycles.
+fn cycle(bencher: divan::Bencher, mut p: Params) {
     p.numerics.max_cycles = 1000;
     p.numerics.periodicity_tol = 1e-300;
     let mut stepper = CycleStepper::new(p).expect("stepper");
@@ -56,4 +55,30 @@ fn rigid_cycle(bencher: divan::Bencher) {
             }
         }
     });
+}
+
+/// The rigid ring, model (i).
+#[divan::bench(sample_count = 20)]
+fn rigid_cycle(bencher: divan::Bencher) {
+    cycle(bencher, params());
+}
+
+/// The flexible ring, model (ii), as shipped: uniform pressure in a round
+/// bore, so all 37 stations share one film solve.
+#[divan::bench(sample_count = 10)]
+fn flexible_cycle(bencher: divan::Bencher) {
+    let mut p = params();
+    p.model = ModelKind::Flexible;
+    cycle(bencher, p);
+}
+
+/// The flexible ring with a non-uniform installed pressure (orders 2, 3, 4
+/// at 20, 10, 10 %): a distinct film at every station but its mirror image
+/// across the gap.
+#[divan::bench(sample_count = 3)]
+fn flexible_cycle_pressure_distribution(bencher: divan::Bencher) {
+    let mut p = params();
+    p.model = ModelKind::Flexible;
+    p.ring.pressure_fourier = vec![(2, 0.2), (3, 0.1), (4, 0.1)];
+    cycle(bencher, p);
 }

@@ -46,13 +46,7 @@ pub fn bench(a: &BenchArgs) -> anyhow::Result<()> {
         p.model = model;
         let mut per_cycle = Vec::new();
         let mut cycles = 0;
-        // The coupled models take seconds: one run each.
-        let repeats = if model == ModelKind::Rigid {
-            a.repeat.max(1)
-        } else {
-            1
-        };
-        for _ in 0..repeats {
+        for _ in 0..a.repeat.max(1) {
             let stepper = CycleStepper::new(p.clone())?;
             let t0 = Instant::now();
             let r = super::run::solve_verbose(stepper, true)?;
@@ -71,7 +65,11 @@ pub fn bench(a: &BenchArgs) -> anyhow::Result<()> {
             per_cycle[per_cycle.len() - 1],
             per_cycle.len(),
             cycles,
-            if model == ModelKind::Rigid { "one core" } else { "film stations in parallel on all cores" }
+            if model == ModelKind::Rigid {
+                "one core"
+            } else {
+                "stations alike to 1e-9 share a film solve; 4 or more distinct ones in parallel on all cores"
+            }
         );
     }
     Ok(())

@@ -101,12 +101,17 @@ pub struct FlexibleRing {
     u_old: Vec<f64>,
     udot_old: Vec<f64>,
     uddot_old: Vec<f64>,
+    udot: Vec<f64>,
+    u_good: Vec<f64>,
     u_new: Vec<f64>,
     k: Vec<f64>,
     load: Vec<f64>,
     zeros: Vec<f64>,
     loads: Vec<StationLoads>,
     states: Vec<StationState>,
+    /// The station whose film solve each station shares (itself unless its
+    /// state equals an earlier station's, [`SAME_STATE_TOL`]).
+    rep: Vec<usize>,
     delta: Vec<f64>,
 }
 
@@ -158,12 +163,15 @@ impl FlexibleRing {
             u_old: vec![0.0; n],
             udot_old: vec![0.0; n],
             uddot_old: vec![0.0; n],
+            udot: vec![0.0; n],
+            u_good: vec![0.0; n],
             u_new: vec![0.0; n],
             k: vec![0.0; n],
             load: vec![0.0; n],
             zeros: vec![0.0; n],
             loads: vec![StationLoads::default(); n],
             states: Vec::with_capacity(n),
+            rep: (0..n).collect(),
             delta: vec![0.0; n],
         })
     }
@@ -204,7 +212,8 @@ impl FlexibleRing {
         let mut h = Vec::new();
         let mut p = Vec::new();
         let mut cav = Vec::new();
-        for s in &self.stations {
+        for &r in &self.rep {
+            let s = &self.stations[r];
             h.extend(s.film_thickness_m().iter().map(|&v| v as f32));
             p.extend(s.film().pressure_pa().iter().map(|&v| v as f32));
             cav.extend_from_slice(s.film().cavitated());
@@ -256,38 +265,41 @@ impl FlexibleRing {
             .fold(f64::INFINITY, f64::min);
         h = h.max(1e-8 - offset0);
         let mut prev_total = f64::NAN;
-        let mut last_good: Option<(f64, Vec<f64>)> = None;
+        // The last iterate whose films all solved: its h (its u in u_good).
+        let mut last_good: Option<f64> = None;
         // Step length of the coupled Newton update: halved after an iterate
         // whose film had no finite pressure, regained after a good one.
         let mut damp: f64 = 1.0;
         let mut converged = false;
         let mut full_rheology = false;
         let mut iterations = 0;
-        let mut last_reason = String::new();
+        // Why the last iterate was not accepted: a film failure's message,
+        // or the residuals (formatted only should the step fail).
+        let mut last_film_failure: Option<String> = None;
+        let mut last_residuals = (f64::NAN, f64::NAN, f64::NAN);
         for it in 1..=MAX_COUPLING_ITERATIONS {
             iterations = it;
             let ubar = self.mean(&self.u);
-            let udot: Vec<f64> = (0..n)
-                .map(|j| {
-                    self.modal
-                        .newmark_velocity(
-                            dt,
-                            self.u[j],
-                            self.u_old[j],
-                            self.udot_old[j],
-                            self.uddot_old[j],
-                        )
-                        .0
-                })
-                .collect();
+            for j in 0..n {
+                self.udot[j] = self
+                    .modal
+                    .newmark_velocity(
+                        dt,
+                        self.u[j],
+                        self.u_old[j],
+                        self.udot_old[j],
+                        self.uddot_old[j],
+                    )
+                    .0;
+            }
             let dudot_du = self.modal.newmark_velocity(dt, 0.0, 0.0, 0.0, 0.0).1;
-            let udotbar = self.mean(&udot);
+            let udotbar = self.mean(&self.udot);
             self.states.clear();
             for j in 0..n {
                 let c = (h - (self.u[j] - ubar) + self.bore_gap[j]).max(1e-9);
                 self.states.push(StationState {
                     clearance_m: c,
-                    squeeze_m_s: rates.velocity(h) - (udot[j] - udotbar),
+                    squeeze_m_s: rates.velocity(h) - (self.udot[j] - udotbar),
                     dsqueeze_dclearance_1_s: dudot_du,
                     sliding_m_s: ctx.sliding_m_s,
                     p_top_pa: bc.p_top_pa,
@@ -302,23 +314,24 @@ impl FlexibleRing {
                     rheology_iterations: if it <= 8 && !full_rheology { 1 } else { 0 },
                 });
             }
-            match solve_stations(&mut self.stations, &self.states, &mut self.loads) {
+            group_same_states(&self.states, dt, &mut self.rep);
+            match solve_stations(&mut self.stations, &self.states, &self.rep, &mut self.loads) {
                 Ok(()) => {}
                 Err(e) if e.is_unbounded_pressure() => {
                     // Some station's film has no finite pressure at this
                     // iterate: back off towards the last good iterate (or
                     // open the film) and try again.
                     damp = (0.5 * damp).max(1.0 / 64.0);
-                    match &last_good {
-                        Some((h_ok, u_ok)) => {
+                    match last_good {
+                        Some(h_ok) => {
                             h = 0.5 * (h + h_ok);
                             for j in 0..n {
-                                self.u[j] = 0.5 * (self.u[j] + u_ok[j]);
+                                self.u[j] = 0.5 * (self.u[j] + self.u_good[j]);
                             }
                         }
                         None => h += 0.5 * h.max(1e-8),
                     }
-                    last_reason = format!("after {it} iterations: a station's film pressure had no finite solution ({e})");
+                    last_film_failure = Some(e.to_string());
                     continue;
                 }
                 Err(cause) => {
@@ -328,7 +341,8 @@ impl FlexibleRing {
                     })
                 }
             }
-            last_good = Some((h, self.u.clone()));
+            last_good = Some(h);
+            self.u_good.copy_from_slice(&self.u);
             damp = (2.0 * damp).min(1.0);
             let mut r = 0.0;
             let mut dr = 0.0;
@@ -402,12 +416,8 @@ impl FlexibleRing {
             // held to a tenth of the coupling tolerance (or the preset's
             // balance tolerance, if looser).
             let balanced = r.abs() <= self.rc.tol.max(0.1 * COUPLING_TOL) * scale;
-            last_reason = format!(
-                "after {it} iterations: balance residual {:.2e} of the load, load change {:.2e}, deflection change {:.2e}",
-                r.abs() / scale,
-                dl_rel,
-                du_rel
-            );
+            last_film_failure = None;
+            last_residuals = (r.abs() / scale, dl_rel, du_rel);
             let coupled = balanced && du_rel < COUPLING_TOL && dl_rel < COUPLING_TOL;
             if coupled && settled {
                 converged = true;
@@ -436,7 +446,15 @@ impl FlexibleRing {
         if !converged {
             return Err(SolveError::Coupling {
                 crank_deg: ctx.crank_deg,
-                reason: last_reason,
+                reason: match last_film_failure {
+                    Some(e) => format!(
+                        "after {iterations} iterations: a station's film pressure had no finite solution ({e})"
+                    ),
+                    None => format!(
+                        "after {iterations} iterations: balance residual {:.2e} of the load, load change {:.2e}, deflection change {:.2e}",
+                        last_residuals.0, last_residuals.1, last_residuals.2
+                    ),
+                },
             });
         }
         // Accept: the loads were evaluated at (h, u); the ring state from them.
@@ -450,8 +468,17 @@ impl FlexibleRing {
         let mut j_min = 0;
         for j in 0..n {
             self.delta[j] = -(self.u[j] - ubar);
-            let mut l = self.loads[j];
-            self.stations[j].friction(&self.states[j], &mut l);
+            // A station sharing an earlier one's film shares its friction
+            // (rep[j] < j, already computed into loads[rep[j]]).
+            let r = self.rep[j];
+            if r == j {
+                let mut l = self.loads[j];
+                self.stations[j].friction(&self.states[j], &mut l);
+                self.loads[j] = l;
+            } else {
+                self.loads[j] = self.loads[r];
+            }
+            let l = self.loads[j];
             let w = self.trib[j] * self.rc.circ / self.total_len;
             sums.w_hydro += w * l.w_hydro;
             sums.w_asperity += w * l.w_asperity;
@@ -485,29 +512,77 @@ impl FlexibleRing {
     }
 }
 
-/// Solves the film at every station (in parallel on native builds).
+/// Relative clearance difference (and squeeze difference, relative to
+/// clearance/Δt) below which two stations share one film solve. A film's
+/// load varies at most as c⁻³ (squeeze), so a shared solve changes a
+/// station's load by < 3e−9 relative: four decades under the coupling
+/// tolerance and three under the balance tolerance. It makes a uniform ring
+/// (round bore, uniform pressure: every station alike to round-off) cost
+/// one film solve per iteration, and a ring symmetric about its gap half.
+pub const SAME_STATE_TOL: f64 = 1e-9;
+
+/// For each station, the first station with the same state (itself if
+/// none): `rep[j] ≤ j`, `rep[rep[j]] == rep[j]`. Only clearance and
+/// squeeze can differ: the other fields of a state are the step's, common
+/// to all stations.
+fn group_same_states(states: &[StationState], dt_s: f64, rep: &mut [usize]) {
+    for j in 0..states.len() {
+        let sj = &states[j];
+        rep[j] = (0..j)
+            .filter(|&k| rep[k] == k)
+            .find(|&k| {
+                let sk = &states[k];
+                let c = sk.clearance_m;
+                (sj.clearance_m - c).abs() <= SAME_STATE_TOL * c
+                    && (sj.squeeze_m_s - sk.squeeze_m_s).abs() <= SAME_STATE_TOL * c / dt_s
+            })
+            .unwrap_or(j);
+    }
+}
+
+/// Fewest distinct station solves worth spreading over threads.
+#[cfg(not(target_arch = "wasm32"))]
+const MIN_PARALLEL_SOLVES: usize = 4;
+
+/// Solves the film at every station that is its own representative (in
+/// parallel on native builds) and copies the loads to the others.
 fn solve_stations(
     stations: &mut [Conjunction],
     states: &[StationState],
+    rep: &[usize],
     out: &mut [StationLoads],
 ) -> Result<(), crate::physics::reynolds::FilmError> {
+    let distinct = rep.iter().enumerate().filter(|(j, r)| *j == **r).count();
+    // Threads pay only with several solves to share (waking rayon's pool
+    // costs more than a few warm film solves).
     #[cfg(not(target_arch = "wasm32"))]
-    {
+    if distinct >= MIN_PARALLEL_SOLVES {
         use rayon::prelude::*;
         stations
             .par_iter_mut()
-            .zip(states.par_iter())
             .zip(out.par_iter_mut())
-            .try_for_each(|((c, s), o)| {
-                *o = c.loads(s)?;
+            .enumerate()
+            .filter(|(j, _)| rep[*j] == *j)
+            .try_for_each(|(j, (c, o))| {
+                *o = c.loads(&states[j])?;
                 Ok(())
-            })
+            })?;
     }
+    #[cfg(not(target_arch = "wasm32"))]
+    let serial = distinct < MIN_PARALLEL_SOLVES;
     #[cfg(target_arch = "wasm32")]
-    {
-        for ((c, s), o) in stations.iter_mut().zip(states).zip(out.iter_mut()) {
-            *o = c.loads(s)?;
+    let serial = distinct > 0;
+    if serial {
+        for (j, (c, o)) in stations.iter_mut().zip(out.iter_mut()).enumerate() {
+            if rep[j] == j {
+                *o = c.loads(&states[j])?;
+            }
         }
-        Ok(())
     }
+    for j in 0..out.len() {
+        if rep[j] != j {
+            out[j] = out[rep[j]];
+        }
+    }
+    Ok(())
 }

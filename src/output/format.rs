@@ -10,6 +10,27 @@ pub fn sig(v: f64, digits: usize) -> String {
         return "0".into();
     }
     let mag = v.abs().log10().floor() as i32;
+    if mag < -4 {
+        // Scientific below 1e−4: fixed decimals would spell out the zeros.
+        let decimals = digits.saturating_sub(1);
+        return format!("{v:.decimals$e}");
+    }
     let decimals = (digits as i32 - 1 - mag).max(0) as usize;
     format!("{v:.decimals$}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::sig;
+
+    #[test]
+    fn significant_figures_fixed_then_scientific() {
+        assert_eq!(sig(3.14159, 3), "3.14");
+        assert_eq!(sig(1234.6, 4), "1235");
+        assert_eq!(sig(0.000123456, 3), "0.000123");
+        assert_eq!(sig(3.1e-20, 3), "3.10e-20");
+        assert_eq!(sig(-2.0e-7, 2), "-2.0e-7");
+        assert_eq!(sig(0.0, 3), "0");
+        assert_eq!(sig(f64::NAN, 3), "—");
+    }
 }

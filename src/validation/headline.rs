@@ -19,6 +19,13 @@ pub const README_BEGIN: &str =
 /// See [`README_BEGIN`].
 pub const README_END: &str = "<!-- headline-table:end -->";
 
+/// Strain energy below which a ring has not deflected (J): ½ K₂ δ² πD of an
+/// order-2 deflection δ ≈ 2 nm (K₂ = 9 E I / R⁴ ≈ 1.6e6 N/m² for the
+/// CRF450R ring), far below any film; a uniformly loaded ring's energy is
+/// round-off, some 1e−35 J, and a rise between two round-off values is no
+/// rise.
+pub const STRAIN_ENERGY_FLOOR_J: f64 = 1e-12;
+
 fn n(v: f64) -> String {
     sig(v, DIGITS)
 }
@@ -264,7 +271,7 @@ fn claims(c: &Campaign) -> Vec<Claim> {
             what: "Fired mean ring strain energy, 3000 → 6000 rpm, (iii) (Fig. 9a)",
             seed: "rises markedly with speed",
             ringlab: format!("{} → {} nJ", n(e_lo * 1e9), n(e_hi * 1e9)),
-            agrees: e_hi > 1.2 * e_lo,
+            agrees: e_hi > 1.2 * e_lo && e_hi > STRAIN_ENERGY_FLOOR_J,
         });
     }
     out

@@ -6,7 +6,7 @@
 //! gas power against speed) and Fig. 9 (ring strain energy and its rate).
 
 use super::campaign::{find_model, Campaign, CaseResult, MODELS};
-use super::headline::{mean_strain_power_w, model_label};
+use super::headline::{mean_strain_power_w, model_label, STRAIN_ENERGY_FLOOR_J};
 use crate::figures::{bar_chart, line_chart, BarGroup, Series};
 use crate::model::{Frame, ModelKind};
 
@@ -60,6 +60,32 @@ fn mark_hidden(v: &mut [Series]) {
 }
 
 /// A chart against crank angle over the whole cycle, as (file stem, SVG).
+/// Deflection below which a ring has not deflected (m): 1 pm, a thousandth
+/// of the thinnest film here's nanometres and some 1e6× the round-off a
+/// uniformly loaded ring shows (≈ 1e−19 m).
+pub const DEFLECTION_FLOOR_M: f64 = 1e-12;
+
+/// Said in a figure's title when its quantity is zero to round-off (the
+/// values are then drawn as zero, not as magnified noise).
+/// (The load is the same all round the ring, so it does not bend.)
+const UNIFORM_NOTE: &str = " — zero (uniform load: no bending)";
+
+/// Whether every finite value is below `floor` in magnitude (the quantity
+/// is then zero to round-off).
+fn round_off(values: impl IntoIterator<Item = f64>, floor: f64) -> bool {
+    values
+        .into_iter()
+        .all(|v| !v.is_finite() || v.abs() < floor)
+}
+
+/// Finite values set to zero.
+fn zero_finite<'a>(values: impl IntoIterator<Item = &'a mut f64>) {
+    values
+        .into_iter()
+        .filter(|v| v.is_finite())
+        .for_each(|v| *v = 0.0);
+}
+
 fn crank_chart(
     name: &str,
     title: &str,
@@ -169,11 +195,23 @@ pub fn seed_figures(c: &Campaign) -> Vec<(String, String)> {
         &fired(&|f| f.h_min_m * 1e6),
         &lambda_lines(sigma_f),
     ));
+    let mut deflection = fired(&|f| f.deflection_at_hmin_m * 1e9);
+    let mut title =
+        "Fired, model (iii): ring deflection Δ at the smallest film (seed Fig. 6b)".to_string();
+    let ys = deflection.iter().flat_map(|s| s.points.iter().map(|p| p.1));
+    if round_off(ys, DEFLECTION_FLOOR_M * 1e9) {
+        zero_finite(
+            deflection
+                .iter_mut()
+                .flat_map(|s| s.points.iter_mut().map(|p| &mut p.1)),
+        );
+        title.push_str(UNIFORM_NOTE);
+    }
     out.push(crank_chart(
         "fig6b_fired_deflection",
-        "Fired, model (iii): ring deflection Δ at the smallest film (seed Fig. 6b)",
+        &title,
         "deflection Δ (nm, + away from the liner)",
-        &fired(&|f| f.deflection_at_hmin_m * 1e9),
+        &deflection,
         &zero_line,
     ));
     out.push(crank_chart(
@@ -234,32 +272,49 @@ pub fn seed_figures(c: &Campaign) -> Vec<(String, String)> {
         ),
     ));
     let flex_models = [ModelKind::Flexible, ModelKind::Blowby];
+    // Both strain figures are zero to round-off when the energy is.
+    let mut energy = speed_groups(&|row| {
+        model_values(row, &flex_models, |x| {
+            x.result.summary.mean_strain_energy_J * 1e9
+        })
+    });
+    let mut power = speed_groups(&|row| {
+        model_values(row, &flex_models, |x| {
+            mean_strain_power_w(&x.result.frames) * 1e6
+        })
+    });
+    let mut title_a = "Fired: cycle-mean ring in-plane strain energy (seed Fig. 9a)".to_string();
+    let mut title_b =
+        "Fired: cycle-mean |dU/dt| of the ring strain energy (seed Fig. 9b)".to_string();
+    let es = energy.iter().flat_map(|g| g.values.iter().copied());
+    if round_off(es, STRAIN_ENERGY_FLOOR_J * 1e9) {
+        zero_finite(
+            energy
+                .iter_mut()
+                .chain(power.iter_mut())
+                .flat_map(|g| g.values.iter_mut()),
+        );
+        title_a.push_str(UNIFORM_NOTE);
+        title_b.push_str(UNIFORM_NOTE);
+    }
     out.push((
         "fig9a_strain_energy_vs_speed".into(),
         bar_chart(
-            "Fired: cycle-mean ring in-plane strain energy (seed Fig. 9a)",
+            &title_a,
             "engine speed",
             "mean strain energy (nJ)",
             &labels_of(&flex_models),
-            &speed_groups(&|row| {
-                model_values(row, &flex_models, |x| {
-                    x.result.summary.mean_strain_energy_J * 1e9
-                })
-            }),
+            &energy,
         ),
     ));
     out.push((
         "fig9b_strain_power_vs_speed".into(),
         bar_chart(
-            "Fired: cycle-mean |dU/dt| of the ring strain energy (seed Fig. 9b)",
+            &title_b,
             "engine speed",
             "mean |dU/dt| (µW)",
             &labels_of(&flex_models),
-            &speed_groups(&|row| {
-                model_values(row, &flex_models, |x| {
-                    mean_strain_power_w(&x.result.frames) * 1e6
-                })
-            }),
+            &power,
         ),
     ));
     out

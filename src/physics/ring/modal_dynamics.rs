@@ -87,6 +87,9 @@ pub struct ModalRing {
     /// Newmark parameters γ and β (½ and ¼: average acceleration).
     gamma: f64,
     beta: f64,
+    /// Φ_uᵀ L Φ_u (lower triangle, row-major m × m; kg⁻¹·m): a uniform
+    /// foundation's modal matrix per unit stiffness.
+    gram: Vec<f64>,
     /// With [`ModalRing::without_mean_radial_motion`]: g = Φ_uᵀ ℓ / Σℓ, the
     /// modal row of the mean radial displacement ū = gᵀ q, held at zero.
     mean_radial: Option<Vec<f64>>,
@@ -228,6 +231,15 @@ impl ModalRing {
                 ModeKind::Flexible => 2.0 * damping_ratio * om,
             });
         }
+        let tributary_m = modes.tributary_m().to_vec();
+        let mut gram = vec![0.0; m * m];
+        for a in 0..m {
+            for b in 0..=a {
+                gram[a * m + b] = (0..n_st)
+                    .map(|j| tributary_m[j] * phi_u_t[a * n_st + j] * phi_u_t[b * n_st + j])
+                    .sum();
+            }
+        }
         Ok(Self {
             n_modes: m,
             n_stations: n_st,
@@ -238,7 +250,8 @@ impl ModalRing {
             phi_u,
             phi_u_t,
             phi_w,
-            tributary_m: modes.tributary_m().to_vec(),
+            tributary_m,
+            gram,
             damping_ratio,
             gamma: 0.5,
             beta: 0.25,
@@ -520,7 +533,20 @@ impl ModalRing {
         for i in 0..m {
             ws.rhs[i] += dot(&self.phi_u_t[i * n_st..(i + 1) * n_st], &ws.g_station);
         }
-        if any_foundation {
+        let uniform = ws.w_station.iter().zip(&self.tributary_m).all(|(w, l)| {
+            (w / l - ws.w_station[0] / self.tributary_m[0]).abs()
+                <= 1e-15 * (ws.w_station[0] / self.tributary_m[0]).abs()
+        });
+        if any_foundation && uniform {
+            // The same foundation at every station: its matrix is the
+            // precomputed Gram matrix Φ_uᵀ L Φ_u times it.
+            let w0 = ws.w_station[0] / self.tributary_m[0];
+            for a in 0..m {
+                for b in 0..=a {
+                    ws.system[a * m + b] += w0 * self.gram[a * m + b];
+                }
+            }
+        } else if any_foundation {
             for b in 0..m {
                 let col = &self.phi_u_t[b * n_st..(b + 1) * n_st];
                 for ((x, p), w) in ws.w_phi[b * n_st..(b + 1) * n_st]
