@@ -25,7 +25,7 @@ mod tests {
 
     #[test]
     fn significant_figures_fixed_then_scientific() {
-        assert_eq!(sig(2.71828, 3), "2.72");
+        assert_eq!(sig(4.56789, 3), "4.57");
         assert_eq!(sig(1234.6, 4), "1235");
         assert_eq!(sig(0.000123456, 3), "0.000123");
         assert_eq!(sig(3.1e-20, 3), "3.10e-20");
