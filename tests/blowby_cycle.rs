@@ -71,3 +71,34 @@ fn fired_blowby_cycle_bookkeeping() {
         .expect("TDC frame");
     assert_eq!(tdc.ring_seat, 1.0);
 }
+
+/// The 6000 rpm blow-by preset settles into two alternating cycles (the
+/// ring lifts to its upper flank about 10° earlier in one than in the
+/// other): the run stops once a cycle repeats the one two back to the
+/// periodicity tolerance, instead of running out its cycles, and says so.
+#[test]
+fn alternating_cycles_are_recognised() {
+    let lp = load_preset(
+        concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/presets/crf450r_fired_6000.toml"
+        ),
+        &[],
+    )
+    .expect("preset");
+    let p = to_params(&lp).expect("params");
+    let tol = p.numerics.periodicity_tol;
+    let r = solve(p.clone()).expect("solve");
+    let s = &r.summary;
+    println!(
+        "{} cycles: residual {:.3e} against the last, {:.3e} against two back",
+        s.cycles, s.periodicity_residual, s.two_cycle_residual
+    );
+    assert_eq!(s.period_cycles, 2);
+    assert!(!s.periodic && s.periodicity_residual > 10.0 * tol);
+    assert!(s.two_cycle_residual < tol);
+    assert!(s.cycles < p.numerics.max_cycles);
+    assert!(s
+        .periodicity_text()
+        .starts_with("cycles alternate in pairs"));
+}

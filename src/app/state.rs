@@ -375,10 +375,10 @@ impl ExplorerApp {
                                     "done in {wall_s:.2} s: mean P_f = {:.2} W, min h = {:.3} µm{}",
                                     s.mean_power_friction_W,
                                     s.min_h_um,
-                                    if s.periodic {
-                                        ""
-                                    } else {
-                                        " (not periodic: raise max cycles)"
+                                    match s.period_cycles {
+                                        1 => "",
+                                        2 => " (cycles alternate in pairs: the last one shown)",
+                                        _ => " (not periodic: raise max cycles)",
                                     }
                                 );
                                 self.result = Some(Arc::new(RunResult {

@@ -54,6 +54,7 @@ pub fn status_json(app: &ExplorerApp) -> Value {
         "frames": frames.len(),
         "fields": run.result.fields.len(),
         "periodic": s.periodic,
+        "period_cycles": s.period_cycles,
         "friction_power_w": s.mean_power_friction_W,
         "min_h_um": s.min_h_um,
         "wall_s": run.wall_s,

@@ -60,7 +60,11 @@ pub fn reproduce_seed(a: &FiguresArgs) -> anyhow::Result<()> {
             c.preset,
             c.model.as_str(),
             s.cycles,
-            if s.periodic { "" } else { ", NOT periodic" },
+            match s.period_cycles {
+                1 => "",
+                2 => ", alternating in pairs",
+                _ => ", NOT periodic",
+            },
             t0.elapsed().as_secs_f64()
         );
     };

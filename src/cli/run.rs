@@ -215,10 +215,9 @@ fn print_report(r: &CycleResult, p: &crate::model::Params) {
         );
     }
     println!(
-        "{} cycles ({}periodic, residual {:.2e}), {} steps, {:.1} force-balance iterations per step, {:.3} s",
+        "{} cycles ({}), {} steps, {:.1} force-balance iterations per step, {:.3} s",
         s.cycles,
-        if s.periodic { "" } else { "NOT " },
-        s.periodicity_residual,
+        s.periodicity_text(),
         s.steps,
         s.mean_balance_iterations,
         s.wall_time_s

@@ -127,6 +127,11 @@ pub struct CycleStepper {
     frames: Vec<Frame>,
     fields: Vec<FieldFrame>,
     prev_h: Vec<f64>,
+    /// h_m over the cycle before the previous one (period-2 check).
+    prev2_h: Vec<f64>,
+    /// The periodicity residuals of the last two cycles.
+    residual_last: f64,
+    residual_two_back: f64,
     last_residual: f64,
     capture: FieldCapture,
     result: Option<CycleResult>,
@@ -185,6 +190,9 @@ impl CycleStepper {
             frames: Vec::with_capacity(steps_per_cycle),
             fields: Vec::new(),
             prev_h: Vec::new(),
+            prev2_h: Vec::new(),
+            residual_last: f64::NAN,
+            residual_two_back: f64::NAN,
             last_residual: f64::NAN,
             capture: FieldCapture::None,
             result: None,
@@ -368,18 +376,33 @@ impl CycleStepper {
 
     fn end_cycle(&mut self) -> Result<StepStatus, SolveError> {
         let h: Vec<f64> = self.frames.iter().map(|f| f.h_m_m).collect();
-        let residual = if self.prev_h.len() == h.len() {
-            h.iter()
-                .zip(&self.prev_h)
-                .map(|(a, b)| ((a - b) / a).abs())
-                .fold(0.0, f64::max)
-        } else {
-            f64::NAN
+        let against = |prev: &[f64]| {
+            if prev.len() == h.len() {
+                h.iter()
+                    .zip(prev)
+                    .map(|(a, b)| ((a - b) / a).abs())
+                    .fold(0.0, f64::max)
+            } else {
+                f64::NAN
+            }
         };
+        let residual = against(&self.prev_h);
+        // A cycle that repeats the one two back but not the last: the run
+        // has settled into an alternation of two cycles (flank switching
+        // with the blow-by network can do this); more cycles change nothing.
+        let two_cycle_residual = against(&self.prev2_h);
         self.last_residual = residual;
-        let periodic = residual < self.params.numerics.periodicity_tol;
+        let tol = self.params.numerics.periodicity_tol;
+        let periodic = residual < tol;
+        // Told apart from an alternation that is still dying away (which
+        // would shrink the residual against the last cycle by q² every two
+        // cycles): that residual must have held within 5 % over two cycles.
+        let steady = self.residual_two_back.is_finite()
+            && (residual - self.residual_two_back).abs() < 0.05 * residual;
+        let alternating = two_cycle_residual < tol && steady;
+        self.residual_two_back = std::mem::replace(&mut self.residual_last, residual);
         let cycle = self.cycle;
-        if periodic || cycle >= self.params.numerics.max_cycles {
+        if periodic || alternating || cycle >= self.params.numerics.max_cycles {
             let frames = std::mem::take(&mut self.frames);
             let fields = std::mem::take(&mut self.fields);
             let ctx = SummaryContext {
@@ -390,6 +413,8 @@ impl CycleStepper {
                 cycles: cycle,
                 periodicity_residual: residual,
                 periodic,
+                two_cycle_residual,
+                alternating,
                 steps: self.total_steps,
                 gas_constant_j_kg_k: self.params.gas.r_gas_j_per_kg_k,
             };
@@ -410,7 +435,7 @@ impl CycleStepper {
             });
             return Ok(StepStatus::Finished);
         }
-        self.prev_h = h;
+        self.prev2_h = std::mem::replace(&mut self.prev_h, h);
         self.frames.clear();
         self.fields.clear();
         self.cycle += 1;

@@ -52,6 +52,15 @@ pub struct Summary {
     pub periodicity_residual: f64,
     /// Whether the periodicity tolerance was met.
     pub periodic: bool,
+    /// Largest relative change of h_m against the cycle two back (−; NaN
+    /// before the third cycle).
+    pub two_cycle_residual: f64,
+    /// The period the run settled into, in cycles: 1 (every cycle alike),
+    /// 2 (cycles alternate in pairs: the tolerance is met against the cycle
+    /// two back while the residual against the last one holds steady; the
+    /// last cycle is the one reported) or 0 (neither within the cycles
+    /// allowed).
+    pub period_cycles: u32,
     /// Crank steps per cycle.
     pub steps_per_cycle: usize,
     /// Crank steps computed in all.
@@ -78,6 +87,22 @@ pub struct Summary {
     pub fraction_lower_flank: f64,
     /// Wall time of the run (s), filled in by the caller that measured it.
     pub wall_time_s: f64,
+}
+
+impl Summary {
+    /// How the run settled, in words: "periodic, residual …", "cycles
+    /// alternate in pairs …" or "NOT periodic, residual …".
+    pub fn periodicity_text(&self) -> String {
+        match self.period_cycles {
+            1 => format!("periodic, residual {:.2e}", self.periodicity_residual),
+            2 => format!(
+                "cycles alternate in pairs: periodic over two cycles (residual {:.2e}), \
+                 the last one reported; residual against the one before {:.2e}",
+                self.two_cycle_residual, self.periodicity_residual
+            ),
+            _ => format!("NOT periodic, residual {:.2e}", self.periodicity_residual),
+        }
+    }
 }
 
 fn mean_over<F: Fn(&Frame) -> f64>(frames: &[Frame], lo: f64, hi: f64, f: F) -> f64 {
@@ -116,6 +141,10 @@ pub struct SummaryContext<'a> {
     pub periodicity_residual: f64,
     /// Whether it met the tolerance.
     pub periodic: bool,
+    /// Residual against the cycle two back (NaN before the third cycle).
+    pub two_cycle_residual: f64,
+    /// Whether the cycles settled into alternating pairs.
+    pub alternating: bool,
     /// Steps computed in all.
     pub steps: usize,
     /// Gas constant of the blow-by gas (J/(kg·K)), for the L/min conversion.
@@ -188,6 +217,14 @@ pub fn summarize(frames: &[Frame], ctx: &SummaryContext<'_>) -> Summary {
         cycles: ctx.cycles,
         periodicity_residual: ctx.periodicity_residual,
         periodic: ctx.periodic,
+        two_cycle_residual: ctx.two_cycle_residual,
+        period_cycles: if ctx.periodic {
+            1
+        } else if ctx.alternating {
+            2
+        } else {
+            0
+        },
         steps_per_cycle: frames.len(),
         steps: ctx.steps,
         mean_balance_iterations: frames

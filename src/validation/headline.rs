@@ -152,10 +152,10 @@ fn fired_table(c: &Campaign, s: &mut String) {
             n(mean_strain_power_w(&full.result.frames) * 1e6),
             n(sm.blowby_l_min),
             n(100.0 * sm.fraction_mixed),
-            if sm.periodic {
-                "yes".to_string()
-            } else {
-                format!("no (residual {})", n(sm.periodicity_residual))
+            match sm.period_cycles {
+                1 => "yes".to_string(),
+                2 => "two alternating cycles".to_string(),
+                _ => format!("no (residual {})", n(sm.periodicity_residual)),
             },
         );
     }
