@@ -1,7 +1,8 @@
 //! PHYSICS.md §9 (issue 3): under a circumferentially uniform load (round
-//! bore, uniform elastic pressure) the flexible ring stays round apart from
-//! its free ends (Δ ≈ 0, far below the film), and model (ii) then reproduces
-//! model (i) within 0.5 %.
+//! bore, uniform elastic pressure) the flexible ring stays round — its mean
+//! radial motion is the clearance h_m's, and a uniform load has nothing else
+//! to move: Δ is round-off (< 1e−9 of the film; measured ~2e−14) — and
+//! model (ii) then reproduces model (i) within 0.5 % (measured: 1e−6).
 
 use ringlab::model::{solve, ModelKind};
 use ringlab::preset::{load_preset, to_params};
@@ -15,7 +16,7 @@ fn uniform_load_reproduces_rigid_ring() {
     .expect("preset");
     let mut p = to_params(&lp).expect("params");
     // A coarser ring mesh keeps the test quick; the comparison does not
-    // depend on it (Δ is at round-off level either way).
+    // depend on it (Δ is round-off either way).
     p.numerics.nodes_theta = 18;
     let rigid = solve(p.clone()).expect("rigid");
     p.model = ModelKind::Flexible;
@@ -27,7 +28,7 @@ fn uniform_load_reproduces_rigid_ring() {
         .fold(0.0, f64::max);
     let hmin = flex.summary.min_h_um * 1e-6;
     println!("largest |Δ| over the cycle {dmax:.3e} m, smallest film {hmin:.3e} m");
-    assert!(dmax < 0.01 * hmin);
+    assert!(dmax < 1e-9 * hmin);
     for (name, a, b) in [
         (
             "mean friction power",
