@@ -2,7 +2,7 @@
 //! bore, uniform elastic pressure) the flexible ring stays round — its mean
 //! radial motion is the clearance h_m's, and a uniform load has nothing else
 //! to move: Δ is round-off (< 1e−9 of the film; measured ~2e−14) — and
-//! model (ii) then reproduces model (i) within 0.5 % (measured: 1e−6).
+//! model (ii) then reproduces model (i) within 0.5 % (measured: < 1e−7).
 
 use ringlab::model::{solve, ModelKind};
 use ringlab::preset::{load_preset, to_params};
