@@ -68,7 +68,7 @@ pub fn bench(a: &BenchArgs) -> anyhow::Result<()> {
             if model == ModelKind::Rigid {
                 "one core"
             } else {
-                "stations alike to 1e-9 share a film solve; 4 or more distinct ones in parallel on all cores"
+                "stations alike to 1e-9 share a film solve; 4 or more distinct ones split in one block per thread"
             }
         );
     }

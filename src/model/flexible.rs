@@ -553,15 +553,19 @@ fn solve_stations(
     out: &mut [StationLoads],
 ) -> Result<(), crate::physics::reynolds::FilmError> {
     let distinct = rep.iter().enumerate().filter(|(j, r)| *j == **r).count();
-    // Threads pay only with several solves to share (waking rayon's pool
-    // costs more than a few warm film solves).
+    // Threads pay only with several solves to share, and only in blocks:
+    // one rayon task per ~5 µs warm solve cost 3× the serial time here
+    // (the hand-off per iteration outweighs the solves).
     #[cfg(not(target_arch = "wasm32"))]
     if distinct >= MIN_PARALLEL_SOLVES {
         use rayon::prelude::*;
+        // One contiguous block of stations per thread.
+        let chunk = stations.len().div_ceil(rayon::current_num_threads());
         stations
             .par_iter_mut()
             .zip(out.par_iter_mut())
             .enumerate()
+            .with_min_len(chunk)
             .filter(|(j, _)| rep[*j] == *j)
             .try_for_each(|(j, (c, o))| {
                 *o = c.loads(&states[j])?;
