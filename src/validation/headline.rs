@@ -26,8 +26,22 @@ pub const README_END: &str = "<!-- headline-table:end -->";
 /// rise.
 pub const STRAIN_ENERGY_FLOOR_J: f64 = 1e-12;
 
+/// Deflection below which a ring has not deflected (m): 1 pm, a thousandth
+/// of the thinnest film's nanometres and some 1e6× the round-off a
+/// uniformly loaded ring shows (≈ 1e−19 m).
+pub const DEFLECTION_FLOOR_M: f64 = 1e-12;
+
 fn n(v: f64) -> String {
     sig(v, DIGITS)
+}
+
+/// `v` as [`n`] does, or "0" when it is below `floor` (round-off).
+fn n_above(v: f64, floor: f64) -> String {
+    if v.is_finite() && v.abs() < floor {
+        "0".into()
+    } else {
+        n(v)
+    }
 }
 
 /// The seed's name of a model.
@@ -147,9 +161,13 @@ fn fired_table(c: &Campaign, s: &mut String) {
             n(sm.mean_power_gas_W),
             n(sm.gas_to_friction_ratio),
             n(sm.min_h_um),
-            n(defl),
-            n(sm.mean_strain_energy_J * 1e9),
-            n(mean_strain_power_w(&full.result.frames) * 1e6),
+            n_above(defl, DEFLECTION_FLOOR_M * 1e6),
+            n_above(sm.mean_strain_energy_J * 1e9, STRAIN_ENERGY_FLOOR_J * 1e9),
+            if sm.mean_strain_energy_J.abs() < STRAIN_ENERGY_FLOOR_J {
+                "0".into()
+            } else {
+                n(mean_strain_power_w(&full.result.frames) * 1e6)
+            },
             n(sm.blowby_l_min),
             n(100.0 * sm.fraction_mixed),
             match sm.period_cycles {
@@ -252,13 +270,17 @@ fn claims(c: &Campaign) -> Vec<Claim> {
             ),
             agrees: max_mixed < 0.5 && min_film_near_tdc,
         });
-        let rel: Vec<f64> = full
+        // (|Δ|, h) at each speed's minimum film; a round-off |Δ| counts as 0.
+        let at_min: Vec<(f64, f64)> = full
             .iter()
             .filter_map(|x| {
-                min_film_frame(&x.result.frames).map(|f| f.deflection_at_hmin_m.abs() / f.h_min_m)
+                min_film_frame(&x.result.frames).map(|f| (f.deflection_at_hmin_m.abs(), f.h_min_m))
             })
             .collect();
-        let rel_max = rel.iter().cloned().fold(0.0, f64::max);
+        let rel_max = at_min
+            .iter()
+            .map(|&(d, h)| if d < DEFLECTION_FLOOR_M { 0.0 } else { d / h })
+            .fold(0.0, f64::max);
         out.push(Claim {
             what: "Fired \\|Δ\\| at the minimum film against that film, (iii) (Fig. 6b)",
             seed: "comparable (ratio of order 1)",
@@ -270,7 +292,11 @@ fn claims(c: &Campaign) -> Vec<Claim> {
         out.push(Claim {
             what: "Fired mean ring strain energy, 3000 → 6000 rpm, (iii) (Fig. 9a)",
             seed: "rises markedly with speed",
-            ringlab: format!("{} → {} nJ", n(e_lo * 1e9), n(e_hi * 1e9)),
+            ringlab: format!(
+                "{} → {} nJ",
+                n_above(e_lo * 1e9, STRAIN_ENERGY_FLOOR_J * 1e9),
+                n_above(e_hi * 1e9, STRAIN_ENERGY_FLOOR_J * 1e9)
+            ),
             agrees: e_hi > 1.2 * e_lo && e_hi > STRAIN_ENERGY_FLOOR_J,
         });
     }

@@ -6,7 +6,9 @@
 //! gas power against speed) and Fig. 9 (ring strain energy and its rate).
 
 use super::campaign::{find_model, Campaign, CaseResult, MODELS};
-use super::headline::{mean_strain_power_w, model_label, STRAIN_ENERGY_FLOOR_J};
+use super::headline::{
+    mean_strain_power_w, model_label, DEFLECTION_FLOOR_M, STRAIN_ENERGY_FLOOR_J,
+};
 use crate::figures::{bar_chart, line_chart, BarGroup, Series};
 use crate::model::{Frame, ModelKind};
 
@@ -60,11 +62,6 @@ fn mark_hidden(v: &mut [Series]) {
 }
 
 /// A chart against crank angle over the whole cycle, as (file stem, SVG).
-/// Deflection below which a ring has not deflected (m): 1 pm, a thousandth
-/// of the thinnest film here's nanometres and some 1e6× the round-off a
-/// uniformly loaded ring shows (≈ 1e−19 m).
-pub const DEFLECTION_FLOOR_M: f64 = 1e-12;
-
 /// Said in a figure's title when its quantity is zero to round-off (the
 /// values are then drawn as zero, not as magnified noise).
 /// (The load is the same all round the ring, so it does not bend.)
