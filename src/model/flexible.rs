@@ -141,9 +141,9 @@ impl FlexibleRing {
         let state = modal.rest_state();
         let theta = model.stations();
         let raw: Vec<f64> = theta.iter().map(|&t| p.bore_deviation_m(t)).collect();
-        let mean_raw = raw.iter().zip(&trib).map(|(a, l)| a * l).sum::<f64>() / total_len;
+        let mean_raw = weighted_mean(&raw, &trib, total_len);
         let shape: Vec<f64> = theta.iter().map(|&t| p.ring.pressure_shape(t)).collect();
-        let mean_shape = shape.iter().zip(&trib).map(|(a, l)| a * l).sum::<f64>() / total_len;
+        let mean_shape = weighted_mean(&shape, &trib, total_len);
         let pe_b = p.ring.elastic_pressure_pa * p.ring.face_width_m;
         Ok(Self {
             rigid,
@@ -204,7 +204,7 @@ impl FlexibleRing {
     }
 
     fn mean(&self, v: &[f64]) -> f64 {
-        v.iter().zip(&self.trib).map(|(a, l)| a * l).sum::<f64>() / self.total_len
+        weighted_mean(v, &self.trib, self.total_len)
     }
 
     /// The fields of the last step.
@@ -277,6 +277,8 @@ impl FlexibleRing {
         // or the residuals (formatted only should the step fail).
         let mut last_film_failure: Option<String> = None;
         let mut last_residuals = (f64::NAN, f64::NAN, f64::NAN);
+        // ∂u̇/∂u of Newmark's velocity update: the same for every station.
+        let dudot_du = self.modal.newmark_velocity(dt, 0.0, 0.0, 0.0, 0.0).1;
         for it in 1..=MAX_COUPLING_ITERATIONS {
             iterations = it;
             let ubar = self.mean(&self.u);
@@ -292,7 +294,6 @@ impl FlexibleRing {
                     )
                     .0;
             }
-            let dudot_du = self.modal.newmark_velocity(dt, 0.0, 0.0, 0.0, 0.0).1;
             let udotbar = self.mean(&self.udot);
             self.states.clear();
             for j in 0..n {
@@ -406,10 +407,6 @@ impl FlexibleRing {
                 .zip(&self.u)
                 .map(|(a, b)| ((a - ubar_new) - (b - ubar)).abs())
                 .fold(0.0, f64::max);
-            // The mean ū does not reach the film but it is the ring's
-            // breathing (hoop) deformation, whose strain energy is reported:
-            // it converges too.
-            let du = du.max((ubar_new - ubar).abs());
             let du_rel = du / dmax.max(0.01 * h);
             let dl_rel = ((total - prev_total) / total).abs();
             // The joint iteration converges linearly; the global balance is
@@ -472,9 +469,7 @@ impl FlexibleRing {
             // (rep[j] < j, already computed into loads[rep[j]]).
             let r = self.rep[j];
             if r == j {
-                let mut l = self.loads[j];
-                self.stations[j].friction(&self.states[j], &mut l);
-                self.loads[j] = l;
+                self.stations[j].friction(&self.states[j], &mut self.loads[j]);
             } else {
                 self.loads[j] = self.loads[r];
             }
@@ -510,6 +505,12 @@ impl FlexibleRing {
         frame.deflection_max_m = self.delta.iter().map(|v| v.abs()).fold(0.0, f64::max);
         Ok(())
     }
+}
+
+/// Σ v_j ℓ_j / total: the mean over the arc of station values with
+/// tributary lengths ℓ.
+fn weighted_mean(v: &[f64], trib: &[f64], total: f64) -> f64 {
+    v.iter().zip(trib).map(|(a, l)| a * l).sum::<f64>() / total
 }
 
 /// Relative clearance difference (and squeeze difference, relative to
@@ -552,12 +553,11 @@ fn solve_stations(
     rep: &[usize],
     out: &mut [StationLoads],
 ) -> Result<(), crate::physics::reynolds::FilmError> {
-    let distinct = rep.iter().enumerate().filter(|(j, r)| *j == **r).count();
     // Threads pay only with several solves to share, and only in blocks:
     // one rayon task per ~5 µs warm solve cost 3× the serial time here
     // (the hand-off per iteration outweighs the solves).
     #[cfg(not(target_arch = "wasm32"))]
-    if distinct >= MIN_PARALLEL_SOLVES {
+    if rep.iter().enumerate().filter(|(j, r)| j == *r).count() >= MIN_PARALLEL_SOLVES {
         use rayon::prelude::*;
         // One contiguous block of stations per thread.
         let chunk = stations.len().div_ceil(rayon::current_num_threads());
@@ -571,22 +571,23 @@ fn solve_stations(
                 *o = c.loads(&states[j])?;
                 Ok(())
             })?;
+        copy_shared(rep, out);
+        return Ok(());
     }
-    #[cfg(not(target_arch = "wasm32"))]
-    let serial = distinct < MIN_PARALLEL_SOLVES;
-    #[cfg(target_arch = "wasm32")]
-    let serial = distinct > 0;
-    if serial {
-        for (j, (c, o)) in stations.iter_mut().zip(out.iter_mut()).enumerate() {
-            if rep[j] == j {
-                *o = c.loads(&states[j])?;
-            }
+    for (j, (c, o)) in stations.iter_mut().zip(out.iter_mut()).enumerate() {
+        if rep[j] == j {
+            *o = c.loads(&states[j])?;
         }
     }
+    copy_shared(rep, out);
+    Ok(())
+}
+
+/// Gives each station that shares a solve its representative's loads.
+fn copy_shared(rep: &[usize], out: &mut [StationLoads]) {
     for j in 0..out.len() {
         if rep[j] != j {
             out[j] = out[rep[j]];
         }
     }
-    Ok(())
 }

@@ -269,14 +269,11 @@ impl ModalRing {
     /// film that sees only Δ = −(u − ū)) would drift with whatever mean
     /// imbalance the balance tolerance leaves.
     pub fn without_mean_radial_motion(mut self) -> Self {
-        let m = self.n_modes;
+        // g is the modal force of a uniform load 1/Σℓ.
         let total: f64 = self.tributary_m.iter().sum();
-        let mut g = vec![0.0; m];
-        for (j, ell) in self.tributary_m.iter().enumerate() {
-            for (i, gi) in g.iter_mut().enumerate() {
-                *gi += ell * self.phi_u[j * m + i] / total;
-            }
-        }
+        let uniform = vec![1.0 / total; self.n_stations];
+        let mut g = vec![0.0; self.n_modes];
+        self.modal_forces_unchecked(&uniform, &mut g);
         self.mean_radial = Some(g);
         self
     }
@@ -597,6 +594,13 @@ impl ModalRing {
         let m = self.n_modes;
         check_len("load_n_per_m", load_n_per_m.len(), self.n_stations)?;
         check_len("out", out.len(), m)?;
+        self.modal_forces_unchecked(load_n_per_m, out);
+        Ok(())
+    }
+
+    /// [`Self::modal_forces_into`] for slices known to have the ring's sizes.
+    fn modal_forces_unchecked(&self, load_n_per_m: &[f64], out: &mut [f64]) {
+        let m = self.n_modes;
         out.fill(0.0);
         for (j, f) in load_n_per_m.iter().enumerate() {
             let g = self.tributary_m[j] * f;
@@ -604,7 +608,6 @@ impl ModalRing {
                 *o += g * p;
             }
         }
-        Ok(())
     }
 
     fn station_field_into(
