@@ -1,4 +1,5 @@
-//! Benchmarks (divan): one Reynolds + contact solve at the default grid, and
+//! Benchmarks (divan): one Reynolds + contact solve at the default grid
+//! (rigid surfaces, and elastic ones weakly and strongly coupled), and
 //! one engine cycle of the rigid ring and of the flexible ring (uniform
 //! pressure, as shipped, and with a non-uniform installed pressure) on the
 //! shipped motored preset. Run with `cargo bench`.
@@ -36,6 +37,29 @@ fn reynolds_solve_cold(bencher: divan::Bencher) {
 fn reynolds_solve_warm(bencher: divan::Bencher) {
     let p = params();
     let (mut conj, st) = station(&p);
+    bencher.bench_local(|| divan::black_box(conj.evaluate(&st).expect("solve")));
+}
+
+/// The warm film solve of `reynolds_solve_warm` with elastic ring face and
+/// liner (the coupling is weak here: the Picard iteration on the
+/// deflection, converged).
+#[divan::bench]
+fn reynolds_solve_warm_elastic(bencher: divan::Bencher) {
+    let p = params();
+    let (conj, st) = station(&p);
+    let mut conj = conj.with_elastic_modulus(Some(p.asperity_model().composite_modulus_pa));
+    bencher.bench_local(|| divan::black_box(conj.evaluate(&st).expect("solve")));
+}
+
+/// A strongly coupled elastic film, warm-started (dense Newton): the same
+/// station at 0.7 µm, sliding at 10 m/s (≈ 27 kN/m, deflection ≈ 0.34 µm).
+#[divan::bench]
+fn reynolds_solve_warm_elastic_dense(bencher: divan::Bencher) {
+    let p = params();
+    let (conj, mut st) = station(&p);
+    st.clearance_m = 7e-7;
+    st.sliding_m_s = 10.0;
+    let mut conj = conj.with_elastic_modulus(Some(p.asperity_model().composite_modulus_pa));
     bencher.bench_local(|| divan::black_box(conj.evaluate(&st).expect("solve")));
 }
 

@@ -5,10 +5,11 @@
 //! Film shape (docs/model.md §3): h(x) = h_s(x) + c, where the clearance
 //! c = h_m + Δ(θ) is the station's local minimum clearance of the profile.
 //! With elastic surfaces ([`Conjunction::with_elastic_modulus`]) the film
-//! also carries the local deflection, h(x) = c + h_s(x) + δ(x) − δ(x_apex)
-//! (see `reynolds::elastic`): c stays the film at the profile's apex, the
-//! loads, the smallest film and the friction are those of the deformed
-//! film, and the asperity load is taken at the deformed film.
+//! also carries the local deflection δ(x) of ring face and liner (see
+//! `reynolds::elastic`), with its additive constant taken into c so that c
+//! stays the smallest film (the apex film of the rigid profile): the loads,
+//! the smallest film and the friction are those of the deformed film, and
+//! the asperity load is taken at the deformed film.
 //!
 //! Friction on the ring along x (seed eqs. 11–16):
 //!

@@ -57,7 +57,8 @@
 //! # Elastic surfaces
 //!
 //! With [`ReynoldsSolver::set_elastic`] the film also carries the local
-//! elastic deflection of ring face and liner, h = h_m + δ(p) − δ(x_apex),
+//! elastic deflection of ring face and liner, h = h_m + δ(p) + const, the
+//! constant keeping the smallest film min h_m,
 //! solved together with the pressure: see the `elastic` submodule (and
 //! [`super::elastic_film`] for the influence matrix). Without it the solver
 //! is exactly the rigid-surface one described above.
@@ -149,7 +150,7 @@ pub struct FilmSummary {
     /// Largest pressure change of the last rheology iteration, relative to
     /// the pressure scale (0 for an isoviscous film).
     pub rheology_change: f64,
-    /// Largest elastic deflection |δ_i − δ_apex| in the film (m); 0 for
+    /// Largest change of the film by the elastic deflection (m); 0 for
     /// rigid surfaces and where the coupling was skipped as negligible.
     pub deflection_m: f64,
     /// Dense Newton steps of the elastic coupling (0: none were needed).
@@ -295,13 +296,14 @@ impl ReynoldsSolver {
         }
     }
 
-    /// Elastic surfaces: the film at node i becomes
-    /// `h_i = h_m,i + δ_i − δ_apex` with δ the plane-strain half-space
-    /// deflection under the film pressure in excess of min(P_top, P_bot) and
-    /// (if given) the asperity pressure, composite modulus
-    /// `composite_modulus_pa` (Pa); `apex_node` is the node where the film
-    /// equals the clearance. `None` (or a non-positive or non-finite
-    /// modulus): rigid surfaces. Forgets the warm start.
+    /// Elastic surfaces: the film carries δ, the plane-strain half-space
+    /// deflection under the film pressure in excess of min(P_top, P_bot)
+    /// and (if given) the asperity pressure, composite modulus
+    /// `composite_modulus_pa` (Pa), its constant chosen so that the
+    /// smallest film stays min `h_m` (`elastic` submodule); `apex_node`
+    /// only fixes the node the influence matrix is measured from. `None`
+    /// (or a non-positive or NaN modulus): rigid surfaces. Forgets the warm
+    /// start.
     pub fn set_elastic(
         &mut self,
         composite_modulus_pa: Option<f64>,
@@ -619,7 +621,7 @@ impl ReynoldsSolver {
                     self.coupled_sensitivity(prob, c)
                 };
                 self.compute_film_fraction(prob, &c.h, p_c);
-                c.keep_solution(&self.p, prob.h_m[c.film.apex_node()], summary.load_n_per_m);
+                c.keep_solution(&self.p, elastic::min_film(prob.h_m), summary.load_n_per_m);
             }
         }
         Ok(summary)

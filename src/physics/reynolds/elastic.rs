@@ -5,105 +5,132 @@
 //! # Equations
 //!
 //! ```text
-//! h_i = h_m,i + s · δ_i,          δ_i = δ(x_i) − δ(x_apex) = (1/E') Σ_j G_ij q_j
+//! δ_i = (1/E') Σ_j G_ij q_j        (δ(x_i) − δ(x_apex), plane-strain half-spaces)
+//! h_i = h_m,i + s (δ_i − δ_k) − (h_m,k − min h_m),   k = argmin (h_m + s δ)
 //! q   = max(p − p_ref, 0) + p_a(h),   p_ref = min(P_top, P_bot)
 //! ```
 //!
-//! with G the influence matrix of the plane-strain half-space kernel
-//! ([`ElasticFilm`], Johnson, *Contact Mechanics*, §2.2) and h_m = c + h_s
-//! the undeformed film: the additive constant of δ is taken into the
-//! clearance, so c stays the film at the profile's apex. The deforming
-//! pressure q is
-//! - the film pressure in excess of the lower edge pressure: the gas at
-//!   min(P_top, P_bot) surrounds the ring and loads the liner beyond the
-//!   face too, and a uniform load on a half-space moves the surface
-//!   uniformly, which the clearance absorbs (this is the elastic pressure
-//!   reference; the part of P_top − P_bot acting beyond the face is not
-//!   modelled), clamped at zero where the film has cavitated below it;
+//! with G the influence matrix of the half-space kernel ([`ElasticFilm`],
+//! Johnson, *Contact Mechanics*, §2.2), h_m = c + h_s the undeformed film
+//! and s ∈ [0, 1] the compliance blend below. The additive constant of δ
+//! is taken into the clearance so that **the smallest film stays c** (the
+//! film at the profile's apex for rigid surfaces, where both coincide).
+//! Not the film at the apex: under load the contact flattens and the apex
+//! film is no longer the thinnest (a squeeze film forms a dimple; a
+//! sliding one its exit constriction); computed along a load sweep the apex
+//! film passes through a minimum and thickens again (an 81-node ring film
+//! at 0.146 m/s and a fixed squeeze rate: 1.03e−7 m at ≈ 7.5 kN/m), so a
+//! given apex film would carry two loads or none, while the smallest film
+//! falls with the load far further. The deforming pressure q is
+//! - the film pressure in excess of the lower edge pressure (the elastic
+//!   pressure reference): the gas at min(P_top, P_bot) surrounds the ring
+//!   and loads the liner beyond the face too, and a uniform load on a
+//!   half-space moves its surface uniformly, which the clearance absorbs
+//!   (the part of P_top − P_bot acting beyond the face is not modelled);
+//!   clamped at zero where the film has cavitated below it;
 //! - plus the Greenwood–Tripp asperity pressure at the local deformed film,
 //!   so that as λ → 0 the asperities carry their share of the load and
 //!   deform the surfaces too (load sharing).
 //!
 //! The squeeze term keeps the uniform ∂h/∂t of the clearance: the rate of
-//! change of δ_i − δ_apex is neglected (quasi-static deflection).
+//! change of the deflection relative to the thinnest node is neglected
+//! (quasi-static deflection).
 //!
 //! # When the deflection is negligible
 //!
 //! The film enters the Reynolds equation through h³ and the Couette flux
 //! U h/2, so the pressure responds to the *relative* change of the local
-//! film: if |δ_i|/h_m,i < ε everywhere the load moves by at most ~3ε (h³).
-//! With ε = 1e-3 (`SKIP_RELATIVE_DEFLECTION`) that is ≤ 0.3 %, below the
+//! film: if r = max_i |δ_i|/h_m,i < ε the load moves by at most ~3ε (h³).
+//! With ε = 1e−3 (`SKIP_RELATIVE_DEFLECTION`) that is ≤ 0.3 %, below the
 //! discretisation error of the default grid (the film-grid criterion is
 //! 0.5 % from N to 2N nodes), so the coupling is skipped and the rigid
-//! solution returned unchanged. The test is done cheaply first: the bound
-//! [`ElasticFilm::variation_bound_m`] (from ∫q dx and max q, O(n)) against
-//! ε · min h_m; only if it fails is δ computed (O(n²), over the loaded
-//! columns). Between ε and 2ε the compliance is blended in by a smoothstep
-//! s(r) of r = max_i |δ_i|/h_m,i (s = 0 below ε, 1 above 2ε), so that the
-//! load stays a continuous function of the clearance (a jump would trap a
-//! force balance); the blend's own slope ds/dc is left out of dw/dc (a
-//! relative error of order 10 ε there).
+//! solution returned unchanged, bit for bit. The cheap test comes first:
+//! the bound [`ElasticFilm::variation_bound_m`] (from ∫q dx and max q,
+//! O(n)) against ε · min h_m; only if it fails is δ computed (O(n²), the
+//! loaded columns only). Between ε and 2ε the compliance is blended in by a
+//! smoothstep s(r) (0 below ε, 1 above 2ε), so that the load stays a
+//! continuous function of the clearance (a jump would trap a force
+//! balance); the blend's own slope ds/dc is left out of dw/dc (a relative
+//! error of order 10 ε, only there).
 //!
 //! # Weak coupling: Picard iteration on δ
 //!
-//! Where r is small the film is refreshed from the current pressure before
-//! every Newton step of the rigid-surface solver (tridiagonal, with the
-//! primal–dual active set for cavitation). The iteration contracts by
-//! about r per step (measured 1–3 r on the ring cases), so a few steps are
-//! enough, and a lagged solve (`rheology_iterations = k`) advances the
-//! deflection together with the rheology for the outer force balance to
-//! converge. Lagged solves use the weak path only while
-//! r < `LAGGED_RELATIVE_DEFLECTION` (1 %).
+//! Where r < `DENSE_RELATIVE_DEFLECTION` (0.15) the film is refreshed from
+//! the current pressure before every Newton step of the rigid-surface
+//! solver (tridiagonal, with the primal–dual active set for cavitation).
+//! The iteration contracts by about 1–3 r per step on the ring films. A
+//! lagged solve (`rheology_iterations = k`) advances the deflection with
+//! the rheology, k steps, for the outer force balance to converge them
+//! together, while r < `LAGGED_RELATIVE_DEFLECTION` (0.05); above it the
+//! deflection is converged within the call. Should the iteration contract
+//! by less than ½ per step, or the film not stay positive, the dense
+//! Newton takes over.
 //!
 //! # Strong coupling: dense Newton
 //!
-//! Where r ≥ `DENSE_RELATIVE_DEFLECTION` (5 %), the film cannot be made
-//! positive, or the Picard iteration contracts by less than ½ per step, the
-//! coupled system is solved by Newton's method with the full Jacobian
-//! (Houpert & Hamrock, 1986, J. Tribol. 108:411–420, for line contacts):
+//! Newton's method on the coupled system with the full Jacobian (Houpert
+//! & Hamrock, 1986, J. Tribol. 108:411–420, for line contacts):
 //!
 //! ```text
-//! J = ∂F/∂p + (∂F/∂h) (dh/dp),    dh/dp = (I − C G Q_h)⁻¹ C G Q_p,   C = s/E'
+//! J = ∂F/∂p + (∂F/∂h) (dh/dp),   dh/dp = (I − C G̃ Q_h)⁻¹ C G̃ Q_p,   C = s/E'
 //! ```
 //!
 //! ∂F/∂p the tridiagonal Newton matrix of the rigid solver (piezo-viscous
-//! and compressibility slopes included), ∂F/∂h tridiagonal, Q_p = diag(1 if
-//! p_j > p_ref), Q_h = diag(dp_a/dh) ≤ 0 (only asperity-contact nodes: the
-//! inverse is a small dense block on them); J is dense. Cavitation is the
-//! complementarity p ≥ p_c, F ≥ 0, (p − p_c) F = 0, solved by semismooth
-//! Newton on Φ_i = min(p_i − p_c, F_i/d_i) (d_i the node's Poiseuille
-//! conductance, which gives F pressure units): each step fixes p = p_c on
-//! the nodes where p − p_c ≤ F/d and solves the dense system on the others
-//! (faer's partial-pivot LU), with a backtracking line search on ½|Φ|² that
-//! also keeps the film positive.
+//! and compressibility slopes included), ∂F/∂h tridiagonal, G̃ = G − 1 G_k
+//! (the deflection relative to the thinnest node k, held within one Newton
+//! solve so that its equations stay smooth, and the solve repeated should
+//! the thinnest node have moved), Q_p = diag(1 if p_j > p_ref), Q_h =
+//! diag(dp_a/dh) ≤ 0 (only the asperity-contact nodes: a small dense block).
+//! Cavitation is the complementarity p ≥ p_c, F ≥ 0, (p − p_c) F = 0,
+//! solved by semismooth Newton on Φ_i = min(p_i − p_c, F_i/d_i) (d_i the
+//! node's Poiseuille conductance, held along the step, which gives F
+//! pressure units): each step fixes p = p_c where p − p_c ≤ F/d and solves
+//! the dense system on the other nodes (faer's partial-pivot LU), with a
+//! backtracking line search on ½|Φ|² that also keeps the film positive.
 //!
-//! At a fixed clearance this Newton iteration has a small basin in the EHL
-//! regime: the apex film is nearly the central film, which hardly depends
-//! on the load (h_c ∝ W^−0.07), so the pressure is extremely sensitive to
-//! c. Where Newton from the current pressure fails, the clearance is
-//! reached by continuation in the load instead: Newton on the bordered
-//! system with the load ∫p dx = W prescribed and the clearance c' an
-//! unknown (the classical EHL formulation, well conditioned), and an outer
-//! Newton iteration on ln c'(ln W) = ln c, started from the last solution
-//! (or, cold, from the weakly coupled solution at a clearance 2ᵏ c); the
-//! last step is a Newton solve at c itself. The squeeze term at a trial
-//! clearance c' is ∂h/∂t + (c' − c) d(∂h/∂t)/dc (exact for the implicit
-//! time discretisations, linear in c).
+//! At a fixed clearance this iteration has a small basin in the EHL regime,
+//! where the film hardly depends on the load (h_min ∝ W^−0.128): the
+//! pressure is extremely sensitive to c. Where Newton from the current
+//! pressure fails, the clearance is reached by continuation in the load:
+//! Newton on the bordered system with the load ∫p dx = W prescribed and the
+//! clearance an unknown (the classical EHL formulation, well conditioned;
+//! also offered directly, [`ReynoldsSolver::solve_at_load`]), W stepped so
+//! that the smallest film reaches c (see `load_continuation`), started from
+//! the last solution or, cold, from the weakly coupled solution at a
+//! clearance 2ᵏ c; the last step is a Newton solve at c itself. The squeeze
+//! term at a trial clearance c' is ∂h/∂t + (c' − c) d(∂h/∂t)/dc (exact for
+//! the implicit time discretisations, linear in c). Only solutions with
+//! dw/dc < 0 are returned at a fixed clearance: with the squeeze rate tied
+//! to the clearance the load can pass through a maximum as the contact
+//! widens (its squeeze film then stands thicker, a physical effect of
+//! squeeze EHL), beyond which a load has a solution only at a larger
+//! clearance, on a branch where dw/dc > 0; a clearance-driven force balance
+//! cannot use that branch, a load-prescribed solve can.
+//!
+//! Limit: the wedge term keeps the rigid solver's central differences. In a
+//! contact where the Poiseuille flow vanishes (Hertz pressure ≳ 0.4 GPa
+//! for the EHL line contact of `tests/ehl_pan_hamrock.rs`) they decouple
+//! neighbouring nodes and the Newton iteration stalls; such films are
+//! reported as having no finite solution. Venner & Lubrecht's second-order
+//! upstream scheme would remove the limit (not done: it changes the rigid
+//! results).
 //!
 //! # Sensitivity
 //!
 //! dw_h/dc of the coupled system: J dp = −∂F/∂c with the film's own change
-//! dh/dc = (I − C G Q_h)⁻¹ 1 + (dh/dp) dp (dense: the last LU; Picard: the
-//! same linear system by fixed-point iteration with the tridiagonal
-//! matrix). dh/dc per node is kept ([`ReynoldsSolver::film_sensitivity`])
-//! for the asperity load's slope.
+//! dh/dc = (I − C G̃ Q_h)⁻¹ 1 + (dh/dp) dp (dense: the LU of the last,
+//! converged, step; Picard: the same linear system by fixed-point
+//! iteration with the tridiagonal matrix). A lagged weak solve holds the
+//! deflection instead (an O(r) error of the slope, r < 5 %, which the
+//! outer iteration tolerates). dh/dc per node is kept
+//! ([`ReynoldsSolver::film_sensitivity`]) for the asperity load's slope.
 //!
 //! Sources: Johnson, *Contact Mechanics* (1985), §2.2 (half-space kernel);
 //! Hamrock, Schmid & Jacobson, *Fundamentals of Fluid Film Lubrication*
 //! (2004), ch. 17–18, and Pan & Hamrock (1989), J. Tribol. 111:246–251
 //! (EHL line contact); Venner & Lubrecht, *Multilevel Methods in
 //! Lubrication* (2000), ch. 4–5 (EHL numerics: the coupled line contact,
-//! exact kernel integration over pressure elements).
+//! exact kernel integration over pressure elements, upstream wedge term).
 
 // Negated comparisons are deliberate here: `!(a >= b)` also holds when a
 // value is NaN, which must take the safe branch. The dense Newton step
@@ -148,6 +175,11 @@ const NEWTON_TOL: f64 = 1e-10;
 const NEWTON_FLOOR: f64 = 1e-8;
 /// Tolerance of the implicit asperity film (relative to the smallest film).
 const FILM_TOL: f64 = 1e-12;
+
+/// The smallest film (m): the clearance, kept by the deflection.
+pub(super) fn min_film(h: &[f64]) -> f64 {
+    h.iter().copied().fold(f64::INFINITY, f64::min)
+}
 
 /// Smoothstep blend of the compliance: 0 for r ≤ ε, 1 for r ≥ 2ε.
 fn blend(r: f64) -> f64 {
@@ -881,7 +913,7 @@ impl ReynoldsSolver {
     ) -> Result<(), FilmError> {
         let n = self.n;
         let p_ref = prob.p_top_pa.min(prob.p_bot_pa);
-        let c_given = prob.h_m[c.film.apex_node()];
+        let c_given = min_film(prob.h_m);
         let load = matches!(mode, Mode::Load(_));
         let mut shift = if load { c.shift } else { 0.0 };
         self.p[0] = prob.p_top_pa;
@@ -1145,7 +1177,7 @@ impl ReynoldsSolver {
         scale: f64,
         steps: &mut usize,
     ) -> Result<(), FilmError> {
-        let c_given = prob.h_m[c.film.apex_node()];
+        let c_given = min_film(prob.h_m);
         let target = c_given.ln();
         let u_start = c.load_w.ln();
         // (ln W, ln h_min − ln c) with g > 0 (lo) and g < 0 (hi).
@@ -1257,7 +1289,7 @@ impl ReynoldsSolver {
         let n = self.n;
         let p_c = prob.p_cav_pa.min(prob.p_top_pa).min(prob.p_bot_pa);
         let scale = prob.p_top_pa.abs().max(prob.p_bot_pa.abs()).max(1.0);
-        let c_given = prob.h_m[c.film.apex_node()];
+        let c_given = min_film(prob.h_m);
         let mut steps = 0;
         c.blend = 1.0;
         let mut started = false;
@@ -1360,7 +1392,7 @@ impl ReynoldsSolver {
         steps: &mut usize,
     ) -> Result<(), FilmError> {
         let n = self.n;
-        let c_given = prob.h_m[c.film.apex_node()];
+        let c_given = min_film(prob.h_m);
         let mut h0s = vec![0.0; n];
         for k in 1..=20 {
             let shift = c_given * (2.0_f64.powi(k) - 1.0);
@@ -1406,7 +1438,7 @@ impl ReynoldsSolver {
         scale: f64,
     ) -> Result<FilmSummary, FilmError> {
         let mut steps = 0;
-        let c_given = prob.h_m[c.film.apex_node()];
+        let c_given = min_film(prob.h_m);
         let unbounded = |steps: usize| FilmError::RheologyNotConverged {
             iterations: steps,
             change: f64::INFINITY,
