@@ -6,11 +6,13 @@
 //! must run to the end without an error.
 //!
 //! **Not yet passing, so not run by `cargo test`:** on the seed 2026, 9 of
-//! the first 15 cases run to the end; the rigid ring resting on a
-//! distorted bore's high spots near firing TDC, and one flexible case at
-//! 8900 rpm, stop with a film that has no finite piezo-viscous pressure or
-//! a coupling that does not settle. Run them with
-//! `cargo test --release --test robustness_campaign -- --ignored`: the
+//! the first 15 cases run to the end. The other six (the rigid ring on
+//! every preset, and the flexible ring at 6000 rpm near firing TDC) stop
+//! with the film's load-capacity error (docs/model.md §7.4): a ring resting
+//! on a distorted bore's high spots asks more of a film between rigid
+//! surfaces than it can carry. They need the elastic deflection of §12.3
+//! inside the force balance, which does not yet converge there. Run them
+//! with `cargo test --release --test robustness_campaign -- --ignored`: the
 //! first 15 cases (each preset with each model once) on three cycles, then
 //! 100 more at the presets' own settings (`RINGLAB_CAMPAIGN_CASES` and
 //! `RINGLAB_CAMPAIGN_SEED` change the count and the seed).
@@ -69,7 +71,7 @@ fn report(failures: &[String], total: usize) {
 }
 
 #[test]
-#[ignore = "9 of these 15 cases pass today (see the module doc)"]
+#[ignore = "9 of these 15 cases pass today; the rest stop at the film load capacity (see the module doc)"]
 fn every_preset_and_model_runs_on_a_random_distorted_engine() {
     let cases: Vec<Case> = (0..15).map(|i| case(SEED, i)).collect();
     let failures = run_cases(&cases, &["numerics.max_cycles=3"]);

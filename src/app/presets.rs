@@ -18,6 +18,10 @@ pub const EMBEDDED: &[(&str, &str)] = &[
         include_str!("../../presets/crf450r_motored.toml"),
     ),
     (
+        "crf450r_motored_distorted.toml",
+        include_str!("../../presets/crf450r_motored_distorted.toml"),
+    ),
+    (
         "crf450r_fired_3000.toml",
         include_str!("../../presets/crf450r_fired_3000.toml"),
     ),

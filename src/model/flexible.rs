@@ -535,6 +535,32 @@ impl FlexibleRing {
                     // iterate: back off towards the last good iterate (or
                     // open the film) and try again.
                     damp = (0.5 * damp).max(1.0 / 64.0);
+                    last_film_failure = Some(e.to_string());
+                    let lagged = self
+                        .states
+                        .first()
+                        .is_some_and(|s| s.rheology_iterations > 0);
+                    if lagged {
+                        // A lagged rheology update may fail where the
+                        // converged one would not: converge it from now on.
+                        full_rheology = true;
+                    } else if self.rigid || du_prev < BRACKET_RESET {
+                        // With the rheology converged, a film with no finite
+                        // pressure is a film closed beyond the one that
+                        // carries the load (the piezo-viscous pole): this
+                        // smallest clearance is below the root.
+                        let c_fail =
+                            (h + offset_of(&self.bore_gap, &self.u, ubar)).max(CLEARANCE_FLOOR_M);
+                        if bracket.0.is_none_or(|lo| c_fail > lo) {
+                            bracket.0 = Some(c_fail);
+                        }
+                        if let (Some(lo), Some(hi)) = bracket {
+                            if lo < hi {
+                                h = (lo * hi).sqrt() - offset_of(&self.bore_gap, &self.u, ubar);
+                                continue;
+                            }
+                        }
+                    }
                     match last_good {
                         Some(h_ok) => {
                             h = 0.5 * (h + h_ok);
@@ -544,7 +570,6 @@ impl FlexibleRing {
                         }
                         None => h += 0.5 * h.max(1e-8),
                     }
-                    last_film_failure = Some(e.to_string());
                     continue;
                 }
                 Err(cause) => {
@@ -576,11 +601,13 @@ impl FlexibleRing {
             let dh = if dr > 0.0 { -r / dr } else { 0.0 };
             // Keep the smallest clearance positive: it may shrink at most 5×
             // (or grow 5×) in one iteration.
-            let offset = (0..n)
-                .map(|j| self.bore_gap[j] - (self.u[j] - ubar))
-                .fold(f64::INFINITY, f64::min);
+            let offset = offset_of(&self.bore_gap, &self.u, ubar);
             let c_min = (h + offset).max(CLEARANCE_FLOOR_M);
-            if self.rigid || du_prev < BRACKET_RESET {
+            // Only an evaluation with converged rheology bounds the root: a
+            // lagged piezo-viscous update can overshoot the load by orders
+            // of magnitude near a high spot and would poison the bracket.
+            if !settled {
+            } else if self.rigid || du_prev < BRACKET_RESET {
                 if r < 0.0 {
                     bracket.0 = Some(c_min);
                 } else {
@@ -679,6 +706,27 @@ impl FlexibleRing {
             }
         }
         if !converged {
+            // Out of load capacity: the balance's root lies where the
+            // film has no finite pressure (bracket collapsed onto a film
+            // failure, or film failures to the end), with the load short.
+            let collapsed = matches!(bracket, (Some(lo), Some(hi)) if hi - lo <= 1e-6 * hi);
+            let short = last_residuals.0 > JUMP_TOL || last_film_failure.is_some();
+            if (collapsed || last_film_failure.is_some()) && short {
+                let ubar = self.mean(&self.u);
+                let (j_tight, c_tight) = (0..n)
+                    .map(|j| (j, h - (self.u[j] - ubar) + self.bore_gap[j]))
+                    .fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
+                return Err(SolveError::LoadCapacity {
+                    crank_deg: ctx.crank_deg,
+                    theta_deg: self.theta[j_tight].to_degrees(),
+                    film_um: c_tight.max(0.0) * 1e6,
+                    unbalanced: if last_residuals.0.is_finite() && last_film_failure.is_none() {
+                        Some(last_residuals.0)
+                    } else {
+                        None
+                    },
+                });
+            }
             return Err(SolveError::Coupling {
                 crank_deg: ctx.crank_deg,
                 reason: match last_film_failure {
@@ -750,6 +798,16 @@ impl FlexibleRing {
 /// load falls as it closes — cavitation flipping, a lagged rheology — must
 /// not destabilise the ring's matrix; the coupling iteration, not the
 /// foundation, carries that load), never above `cap`, and 0 if not finite.
+/// The smallest film's offset from the mean clearance h: min over the
+/// stations of g_j − (u_j − ū) (m), so that c_min = h + offset.
+fn offset_of(bore_gap: &[f64], u: &[f64], ubar: f64) -> f64 {
+    bore_gap
+        .iter()
+        .zip(u)
+        .map(|(g, v)| g - (v - ubar))
+        .fold(f64::INFINITY, f64::min)
+}
+
 fn foundation_stiffness(k: f64, cap: f64) -> f64 {
     if k.is_finite() {
         k.clamp(0.0, cap)

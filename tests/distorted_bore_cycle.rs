@@ -1,0 +1,92 @@
+//! The shipped distorted-bore preset (`presets/crf450r_motored_distorted.toml`,
+//! docs/model.md §3.3 and §9): the flexible ring runs a periodic cycle in a
+//! bore with orders 2/3/4 and thermal growth, deflects to follow it, and
+//! keeps the radial force balance (§9, Σ_j ℓ_j (p_e b + P_back b − w_j) =
+//! m' L d²h/dt²) within the coupling's tolerances at every step; the rigid
+//! ring in the same bore stops with the film's load-capacity message (§7.4)
+//! instead of a numerical one.
+
+use ringlab::model::{solve, CycleResult, Params, SolveError};
+use ringlab::preset::{load_preset, to_params};
+use std::sync::OnceLock;
+
+fn preset(overrides: &[&str]) -> Params {
+    let sets: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
+    let lp = load_preset(
+        concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/presets/crf450r_motored_distorted.toml"
+        ),
+        &sets,
+    )
+    .expect("preset");
+    to_params(&lp).expect("params")
+}
+
+fn flexible() -> &'static CycleResult {
+    static R: OnceLock<CycleResult> = OnceLock::new();
+    R.get_or_init(|| solve(preset(&[])).expect("the flexible ring runs in the distorted bore"))
+}
+
+#[test]
+fn flexible_ring_follows_the_distorted_bore() {
+    let r = flexible();
+    assert_eq!(r.frames.len(), 720);
+    // The bore's orders reach 8 + 5 + 3 µm at the top of the stroke: the
+    // ring deflects by µm (a round bore and uniform ring: exactly 0).
+    let dmax = r
+        .frames
+        .iter()
+        .map(|f| f.deflection_max_m)
+        .fold(0.0, f64::max);
+    assert!(dmax > 5e-6 && dmax < 30e-6, "largest deflection {dmax:e} m");
+    assert!(r.frames.iter().all(|f| f.ring_strain_energy_j > 0.0));
+    // The smallest film round the ring is thinner than the round bore's
+    // 0.139 µm (the ring cannot follow the bore exactly) but still a film.
+    let s = &r.summary;
+    assert!(
+        s.min_h_um > 0.01 && s.min_h_um < 0.139,
+        "min film {} µm",
+        s.min_h_um
+    );
+}
+
+#[test]
+fn force_balance_holds_on_the_distorted_bore() {
+    // Applied against carried load per step: the coupling holds the global
+    // balance to COUPLING_TOL / 10 = 1e-5 of the load, or accepts a load
+    // jump below JUMP_TOL = 1e-3 where the film's active set flips at the
+    // root; the ring's inertia term m' L d²h/dt² is below 1e-6 of the load
+    // here (9.5 g, film accelerations of mm/s²).
+    let r = flexible();
+    let mut rel: Vec<f64> = r
+        .frames
+        .iter()
+        .map(|f| ((f.w_hydro_n + f.w_asperity_n - f.load_applied_n) / f.load_applied_n).abs())
+        .collect();
+    rel.sort_by(f64::total_cmp);
+    let worst = rel[rel.len() - 1];
+    let median = rel[rel.len() / 2];
+    assert!(worst < 1e-3, "worst balance {worst:e}");
+    assert!(median < 1e-4, "median balance {median:e}");
+}
+
+#[test]
+fn rigid_ring_on_the_high_spots_reports_the_film_load_capacity() {
+    let err = solve(preset(&["model.kind=\"rigid\""])).expect_err("the rigid ring cannot balance");
+    match &err {
+        SolveError::LoadCapacity {
+            crank_deg,
+            theta_deg,
+            film_um,
+            ..
+        } => {
+            assert!((-360.0..=360.0).contains(crank_deg));
+            assert!((0.0..=360.0).contains(theta_deg));
+            assert!(*film_um < 1.0, "film {film_um} µm at the high spot");
+        }
+        other => panic!("expected the load-capacity error, got {other}"),
+    }
+    let msg = err.to_string();
+    assert!(msg.contains("crank angle") && msg.contains("surface.elastic_deflection"));
+}
