@@ -150,12 +150,7 @@ fn read_data(
     key: &str,
     rel: &str,
 ) -> Result<(String, Table2), PresetError> {
-    let path = lp.base_dir.join(rel);
-    let shown = path.display().to_string();
-    let text = reader(&path).map_err(|reason| PresetError::Io {
-        path: format!("{shown} (named by {key})"),
-        reason,
-    })?;
+    let (shown, text) = read_text(lp, reader, key, rel)?;
     let t = parse_table2(&shown, &text)?;
     Ok((shown, t))
 }
