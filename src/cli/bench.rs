@@ -46,13 +46,26 @@ pub fn bench(a: &BenchArgs) -> anyhow::Result<()> {
         p.model = model;
         let mut per_cycle = Vec::new();
         let mut cycles = 0;
+        let mut stopped = None;
         for _ in 0..a.repeat.max(1) {
             let stepper = CycleStepper::new(p.clone())?;
             let t0 = Instant::now();
-            let r = super::run::solve_verbose(stepper, true)?;
+            // A model that cannot run this preset (the rigid ring in a
+            // distorted bore, say) is reported and the others still timed.
+            let r = match super::run::solve_verbose(stepper, true) {
+                Ok(r) => r,
+                Err(e) => {
+                    stopped = Some(e);
+                    break;
+                }
+            };
             let dt = t0.elapsed().as_secs_f64();
             cycles = r.summary.cycles;
             per_cycle.push(dt / r.summary.cycles as f64 * 1e3);
+        }
+        if let Some(e) = stopped {
+            println!("{} cycle: not timed, the run stops: {e}", model.as_str());
+            continue;
         }
         per_cycle.sort_by(|x, y| x.total_cmp(y));
         let med = per_cycle[per_cycle.len() / 2];
