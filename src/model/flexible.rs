@@ -461,10 +461,7 @@ impl FlexibleRing {
         }
         // Start from a clearance that leaves a film at the tightest station.
         let ubar0 = self.mean(&self.u);
-        let offset0 = (0..n)
-            .map(|j| self.bore_gap[j] - (self.u[j] - ubar0))
-            .fold(f64::INFINITY, f64::min);
-        h = h.max(1e-8 - offset0);
+        h = h.max(1e-8 - offset_of(&self.bore_gap, &self.u, ubar0));
         let mut prev_total = f64::NAN;
         // Bracket of the smallest clearance c_min = h + offset: the global
         // residual rises with h (a thicker film carries less), so an
@@ -507,6 +504,7 @@ impl FlexibleRing {
                     .0;
             }
             let udotbar = self.mean(&self.udot);
+            let lagged = it <= 8 && !full_rheology;
             self.states.clear();
             for j in 0..n {
                 let c = (h - (self.u[j] - ubar) + self.bore_gap[j]).max(CLEARANCE_FLOOR_M);
@@ -524,7 +522,7 @@ impl FlexibleRing {
                     // iteration); converged at every evaluation once the
                     // coupling has converged, or should it linger (an
                     // active-set flip-flop between lagged iterations).
-                    rheology_iterations: if it <= 8 && !full_rheology { 1 } else { 0 },
+                    rheology_iterations: if lagged { 1 } else { 0 },
                 });
             }
             group_same_states(&self.states, dt, &mut self.rep);
@@ -536,10 +534,6 @@ impl FlexibleRing {
                     // open the film) and try again.
                     damp = (0.5 * damp).max(1.0 / 64.0);
                     last_film_failure = Some(e.to_string());
-                    let lagged = self
-                        .states
-                        .first()
-                        .is_some_and(|s| s.rheology_iterations > 0);
                     if lagged {
                         // A lagged rheology update may fail where the
                         // converged one would not: converge it from now on.
@@ -549,14 +543,14 @@ impl FlexibleRing {
                         // pressure is a film closed beyond the one that
                         // carries the load (the piezo-viscous pole): this
                         // smallest clearance is below the root.
-                        let c_fail =
-                            (h + offset_of(&self.bore_gap, &self.u, ubar)).max(CLEARANCE_FLOOR_M);
+                        let offset = offset_of(&self.bore_gap, &self.u, ubar);
+                        let c_fail = (h + offset).max(CLEARANCE_FLOOR_M);
                         if bracket.0.is_none_or(|lo| c_fail > lo) {
                             bracket.0 = Some(c_fail);
                         }
                         if let (Some(lo), Some(hi)) = bracket {
                             if lo < hi {
-                                h = (lo * hi).sqrt() - offset_of(&self.bore_gap, &self.u, ubar);
+                                h = (lo * hi).sqrt() - offset;
                                 continue;
                             }
                         }
@@ -606,15 +600,16 @@ impl FlexibleRing {
             // Only an evaluation with converged rheology bounds the root: a
             // lagged piezo-viscous update can overshoot the load by orders
             // of magnitude near a high spot and would poison the bracket.
-            if !settled {
-            } else if self.rigid || du_prev < BRACKET_RESET {
-                if r < 0.0 {
-                    bracket.0 = Some(c_min);
+            if settled {
+                if self.rigid || du_prev < BRACKET_RESET {
+                    if r < 0.0 {
+                        bracket.0 = Some(c_min);
+                    } else {
+                        bracket.1 = Some(c_min);
+                    }
                 } else {
-                    bracket.1 = Some(c_min);
+                    bracket = (None, None);
                 }
-            } else {
-                bracket = (None, None);
             }
             let mut h_new = (h + dh).max(0.2 * c_min - offset).min(5.0 * c_min - offset);
             if let (Some(lo), Some(hi)) = bracket {
@@ -710,8 +705,7 @@ impl FlexibleRing {
             // film has no finite pressure (bracket collapsed onto a film
             // failure, or film failures to the end), with the load short.
             let collapsed = matches!(bracket, (Some(lo), Some(hi)) if hi - lo <= 1e-6 * hi);
-            let short = last_residuals.0 > JUMP_TOL || last_film_failure.is_some();
-            if (collapsed || last_film_failure.is_some()) && short {
+            if last_film_failure.is_some() || (collapsed && last_residuals.0 > JUMP_TOL) {
                 let ubar = self.mean(&self.u);
                 let (j_tight, c_tight) = (0..n)
                     .map(|j| (j, h - (self.u[j] - ubar) + self.bore_gap[j]))
@@ -720,11 +714,7 @@ impl FlexibleRing {
                     crank_deg: ctx.crank_deg,
                     theta_deg: self.theta[j_tight].to_degrees(),
                     film_um: c_tight.max(0.0) * 1e6,
-                    unbalanced: if last_residuals.0.is_finite() && last_film_failure.is_none() {
-                        Some(last_residuals.0)
-                    } else {
-                        None
-                    },
+                    unbalanced: last_film_failure.is_none().then_some(last_residuals.0),
                 });
             }
             return Err(SolveError::Coupling {
@@ -793,11 +783,6 @@ impl FlexibleRing {
     }
 }
 
-/// The film's restoring stiffness k = −∂(w_h + w_a)/∂c (N/m²) as the
-/// ring's Newmark foundation: never negative or zero-crossing (a film whose
-/// load falls as it closes — cavitation flipping, a lagged rheology — must
-/// not destabilise the ring's matrix; the coupling iteration, not the
-/// foundation, carries that load), never above `cap`, and 0 if not finite.
 /// The smallest film's offset from the mean clearance h: min over the
 /// stations of g_j − (u_j − ū) (m), so that c_min = h + offset.
 fn offset_of(bore_gap: &[f64], u: &[f64], ubar: f64) -> f64 {
@@ -808,6 +793,11 @@ fn offset_of(bore_gap: &[f64], u: &[f64], ubar: f64) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+/// The film's restoring stiffness k = −∂(w_h + w_a)/∂c (N/m²) as the
+/// ring's Newmark foundation: never negative or zero-crossing (a film whose
+/// load falls as it closes — cavitation flipping, a lagged rheology — must
+/// not destabilise the ring's matrix; the coupling iteration, not the
+/// foundation, carries that load), never above `cap`, and 0 if not finite.
 fn foundation_stiffness(k: f64, cap: f64) -> f64 {
     if k.is_finite() {
         k.clamp(0.0, cap)
