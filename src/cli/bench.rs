@@ -1,7 +1,8 @@
 //! `ringlab bench`: wall-clock figures of the solver on this machine: one
 //! Reynolds solve at the preset's grid, and whole cycles per model.
 
-use crate::model::{CycleStepper, ModelKind};
+use crate::model::params::Params;
+use crate::model::{CycleStepper, ModelKind, StepStatus};
 use clap::Args;
 use std::time::Instant;
 
@@ -41,49 +42,99 @@ pub fn bench(a: &BenchArgs) -> anyhow::Result<()> {
         "Reynolds + contact + friction at one station, {} nodes: {:.2} µs cold, {:.2} µs warm-started",
         params.numerics.nodes_x, cold_us, warm_us
     );
+    let threads = rayon::current_num_threads();
+    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
     for model in [ModelKind::Rigid, ModelKind::Flexible, ModelKind::Blowby] {
         let mut p = params.clone();
         p.model = model;
-        let mut per_cycle = Vec::new();
-        let mut cycles = 0;
-        let mut stopped = None;
-        for _ in 0..a.repeat.max(1) {
-            let stepper = CycleStepper::new(p.clone())?;
-            let t0 = Instant::now();
+        let serial = match time_runs(&p, a.repeat, Some(&one)) {
+            Ok(t) => t,
             // A model that cannot run this preset (the rigid ring in a
             // distorted bore, say) is reported and the others still timed.
-            let r = match super::run::solve_verbose(stepper, true) {
-                Ok(r) => r,
-                Err(e) => {
-                    stopped = Some(e);
-                    break;
-                }
-            };
-            let dt = t0.elapsed().as_secs_f64();
-            cycles = r.summary.cycles;
-            per_cycle.push(dt / r.summary.cycles as f64 * 1e3);
-        }
-        if let Some(e) = stopped {
-            println!("{} cycle: not timed, the run stops: {e}", model.as_str());
-            continue;
-        }
-        per_cycle.sort_by(|x, y| x.total_cmp(y));
-        let med = per_cycle[per_cycle.len() / 2];
+            Err(e) => {
+                println!("{} cycle: not timed, the run stops: {e}", model.as_str());
+                continue;
+            }
+        };
+        let parallel = time_runs(&p, a.repeat, None)?;
         println!(
-            "{} cycle at {}° steps: median {:.2} ms per cycle (min {:.2}, max {:.2}; {} runs of {} cycles; {})",
+            "{} cycle at {}° steps ({} cycles to converge; median of {} runs):",
             model.as_str(),
             p.numerics.crank_step_deg,
-            med,
-            per_cycle[0],
-            per_cycle[per_cycle.len() - 1],
-            per_cycle.len(),
-            cycles,
-            if model == ModelKind::Rigid {
-                "one core"
-            } else {
-                "stations alike to 1e-9 share a film solve; 4 or more distinct ones split in one block per thread"
-            }
+            serial.cycles,
+            a.repeat.max(1),
+        );
+        for (label, t) in [
+            ("1 core", &serial),
+            (&format!("{threads} cores"), &parallel),
+        ] {
+            println!(
+                "  {label:>8}: {:8.2} ms per cycle, first cycle after {:8.2} ms, converged after {:8.2} ms",
+                t.per_cycle_ms, t.first_cycle_ms, t.converged_ms
+            );
+        }
+        println!(
+            "  speed-up on {threads} cores: {:.2}× (per cycle)",
+            serial.per_cycle_ms / parallel.per_cycle_ms
         );
     }
     Ok(())
+}
+
+/// Medians of repeated whole runs.
+struct Timing {
+    per_cycle_ms: f64,
+    first_cycle_ms: f64,
+    converged_ms: f64,
+    cycles: usize,
+}
+
+/// Runs the preset `repeat` times, on `pool` if given (else on the global
+/// pool): the time to the first complete cycle (when the explorer streams
+/// its first plots) and to the converged result, and the time per cycle.
+fn time_runs(
+    p: &Params,
+    repeat: usize,
+    pool: Option<&rayon::ThreadPool>,
+) -> anyhow::Result<Timing> {
+    let (mut first, mut total, mut cycles) = (Vec::new(), Vec::new(), 0);
+    for _ in 0..repeat.max(1) {
+        let stepper = CycleStepper::new(p.clone())?;
+        let (f, t, c) = match pool {
+            Some(pool) => pool.install(|| run_timed(stepper))?,
+            None => run_timed(stepper)?,
+        };
+        first.push(f * 1e3);
+        total.push(t * 1e3);
+        cycles = c;
+    }
+    let median = |v: &mut Vec<f64>| {
+        v.sort_by(|x, y| x.total_cmp(y));
+        v[v.len() / 2]
+    };
+    let converged_ms = median(&mut total);
+    Ok(Timing {
+        per_cycle_ms: converged_ms / cycles.max(1) as f64,
+        first_cycle_ms: median(&mut first),
+        converged_ms,
+        cycles,
+    })
+}
+
+/// One run to the end: (s to the first complete cycle, s to the end, cycles).
+fn run_timed(mut stepper: CycleStepper) -> anyhow::Result<(f64, f64, usize)> {
+    let t0 = Instant::now();
+    let mut first = None;
+    loop {
+        match stepper.step()? {
+            StepStatus::Stepped => {}
+            StepStatus::CycleDone { .. } => {
+                first.get_or_insert(t0.elapsed().as_secs_f64());
+            }
+            StepStatus::Finished => break,
+        }
+    }
+    let total = t0.elapsed().as_secs_f64();
+    let cycles = stepper.result().map_or(1, |r| r.summary.cycles);
+    Ok((first.unwrap_or(total), total, cycles))
 }

@@ -860,16 +860,23 @@ fn solve_stations(
     #[cfg(not(target_arch = "wasm32"))]
     if rep.iter().enumerate().filter(|(j, r)| j == *r).count() >= MIN_PARALLEL_SOLVES {
         use rayon::prelude::*;
-        // One contiguous block of stations per thread.
-        let chunk = stations.len().div_ceil(rayon::current_num_threads());
+        // One contiguous block of stations per thread, as explicit chunks:
+        // `with_min_len(⌈n/threads⌉)` refuses to split 37 stations into
+        // 19 + 18 and ran everything on one thread. (Finer blocks, for
+        // load balance, measured slower: 2, 4, 6 blocks per thread took
+        // 7 %, 14 % and 18 % longer on the distorted preset.)
+        let chunk = stations.len().div_ceil(rayon::current_num_threads()).max(1);
         stations
-            .par_iter_mut()
-            .zip(out.par_iter_mut())
+            .par_chunks_mut(chunk)
+            .zip(out.par_chunks_mut(chunk))
             .enumerate()
-            .with_min_len(chunk)
-            .filter(|(j, _)| rep[*j] == *j)
-            .try_for_each(|(j, (c, o))| {
-                *o = c.loads(&states[j])?;
+            .try_for_each(|(b, (cs, os))| {
+                for (i, (c, o)) in cs.iter_mut().zip(os.iter_mut()).enumerate() {
+                    let j = b * chunk + i;
+                    if rep[j] == j {
+                        *o = c.loads(&states[j])?;
+                    }
+                }
                 Ok(())
             })?;
         copy_shared(rep, out);
