@@ -96,7 +96,7 @@ impl RheologyAt {
     #[inline]
     pub fn viscosity_pa_s(&self, p_pa: f64) -> f64 {
         let dp = (p_pa - P_REF_PA).max(0.0);
-        let pf = (1.0 + dp / CP_PA).powf(self.z);
+        let pf = pressure_factor(dp / CP_PA, self.z);
         self.eta0 * (self.ln_ratio * (self.temp_factor * pf - 1.0)).exp()
     }
 
@@ -118,7 +118,7 @@ impl RheologyAt {
             return (eta, 0.0, self.rho_t, 0.0);
         }
         let base = 1.0 + dp / CP_PA;
-        let pf = base.powf(self.z);
+        let pf = pressure_factor(dp / CP_PA, self.z);
         let eta = self.eta0 * (self.ln_ratio * (self.temp_factor * pf - 1.0)).exp();
         let deta = eta * self.ln_ratio * self.temp_factor * self.z * pf / (CP_PA * base);
         let den = 1.0 + 1.7e-9 * dp;
@@ -130,5 +130,59 @@ impl RheologyAt {
     /// Viscosity at the ambient pressure and this temperature (Pa·s).
     pub fn ambient_viscosity_pa_s(&self) -> f64 {
         self.viscosity_pa_s(P_REF_PA)
+    }
+}
+
+/// Below this reduced pressure x = (p − pa)/Cp (≈ 10 MPa) the pressure
+/// factor (1 + x)^Z is summed as its binomial series.
+const SERIES_LIMIT: f64 = 0.05;
+
+/// (1 + x)^z for x ≥ 0 and 0 < z < 1 (Houpert's pressure factor): for
+/// x < [`SERIES_LIMIT`] by the binomial series Σ C(z, k) x^k, whose terms
+/// fall at least as fast as x^k (|C(z, k)| ≤ 1 for 0 < z < 1), summed
+/// until a term no longer changes the sum (at most 14 terms at x = 0.05,
+/// where 0.05^14 < 1e−18); above, `powf`. The series is several times
+/// cheaper than `powf` and agrees with it to round-off (a few ulp, checked
+/// in the tests), and most nodes of a ring film are below 10 MPa.
+#[inline]
+fn pressure_factor(x: f64, z: f64) -> f64 {
+    if !(x < SERIES_LIMIT && (0.0..1.0).contains(&z)) {
+        return (1.0 + x).powf(z);
+    }
+    let mut sum = 1.0;
+    let mut term = 1.0;
+    let mut k = 0.0;
+    while k < 20.0 {
+        term *= (z - k) / (k + 1.0) * x;
+        let next = sum + term;
+        if next == sum {
+            break;
+        }
+        sum = next;
+        k += 1.0;
+    }
+    sum
+}
+
+#[cfg(test)]
+mod tests {
+    use super::pressure_factor;
+
+    /// The series agrees with `powf` to a few ulp over the series range
+    /// and the Z of real oils (0.4–0.9), and is exact at x = 0.
+    #[test]
+    fn pressure_factor_matches_powf() {
+        for &z in &[0.4, 0.6, 0.7817404998395735, 0.9] {
+            assert_eq!(pressure_factor(0.0, z), 1.0);
+            for i in 0..=5000 {
+                let x = 0.05 * i as f64 / 5000.0;
+                let exact = (1.0 + x).powf(z);
+                let got = pressure_factor(x, z);
+                assert!(
+                    ((got - exact) / exact).abs() < 8.0 * f64::EPSILON,
+                    "x = {x}, z = {z}: {got} vs {exact}"
+                );
+            }
+        }
     }
 }
