@@ -29,6 +29,11 @@ pub struct JobDriver {
     n: usize,
     index: usize,
     started: Instant,
+    /// Solver time of the slices before the current one (s), and when the
+    /// current slice began: the web runner shares its thread with drawing,
+    /// so the wall time alone does not say what the solver costs.
+    busy_before_s: f64,
+    slice_started: Instant,
     last_frames: Option<Instant>,
     finished: bool,
 }
@@ -47,6 +52,8 @@ impl JobDriver {
             sweep,
             index: 0,
             started: Instant::now(),
+            busy_before_s: 0.0,
+            slice_started: Instant::now(),
             last_frames: None,
             finished: false,
         }
@@ -62,16 +69,35 @@ impl JobDriver {
         self.started.elapsed().as_secs_f64()
     }
 
+    /// Seconds spent inside [`Self::advance`] so far (the solver's time).
+    pub fn busy_s(&self) -> f64 {
+        self.busy_before_s + self.slice_started.elapsed().as_secs_f64()
+    }
+
     /// Steps for about `budget` (at least one step), stopping early when
     /// `cancel` is set (checked before every step) or the job ends. Returns
     /// the slice's messages; the last message of the job is `Done`,
     /// `SweepDone`, `Failed` or `Cancelled`, after which this returns nothing.
     pub fn advance(&mut self, budget: Duration, cancel: &AtomicBool) -> Vec<RunMsg> {
-        let mut out = Vec::new();
+        let out = Vec::new();
         if self.finished {
             return out;
         }
         let slice = Instant::now();
+        self.slice_started = slice;
+        let out = self.advance_slice(slice, budget, cancel, out);
+        self.busy_before_s += slice.elapsed().as_secs_f64();
+        self.slice_started = Instant::now();
+        out
+    }
+
+    fn advance_slice(
+        &mut self,
+        slice: Instant,
+        budget: Duration,
+        cancel: &AtomicBool,
+        mut out: Vec<RunMsg>,
+    ) -> Vec<RunMsg> {
         loop {
             if cancel.load(Ordering::Relaxed) {
                 return self.finish(out, RunMsg::Cancelled);
@@ -144,8 +170,16 @@ impl JobDriver {
         };
         if !self.sweep {
             let wall_s = self.elapsed_s();
+            let solver_s = self.busy_s();
             let result = Box::new(result);
-            return (RunMsg::Done { result, wall_s }, true);
+            return (
+                RunMsg::Done {
+                    result,
+                    wall_s,
+                    solver_s,
+                },
+                true,
+            );
         }
         let index = self.index;
         self.index += 1;

@@ -23,8 +23,14 @@ use web_time::{Duration, Instant};
 /// How often the driver sends a snapshot of the frames so far.
 pub const SNAPSHOT_INTERVAL: Duration = Duration::from_millis(50);
 
-/// The solver time per frame on the web.
+/// The solver time per frame on the web, at least.
 pub const WEB_SLICE: Duration = Duration::from_millis(10);
+
+/// The solver time per frame on the web, at most: where drawing a frame
+/// takes longer than [`WEB_SLICE`] (a browser drawing in software), the
+/// solver gets as long as the drawing took, up to this, so that it keeps
+/// about half the thread without the page becoming sluggish.
+pub const WEB_SLICE_MAX: Duration = Duration::from_millis(40);
 
 /// What a job runs.
 #[derive(Debug, Clone)]
@@ -60,6 +66,10 @@ pub enum RunMsg {
         result: Box<CycleResult>,
         /// Wall time (s).
         wall_s: f64,
+        /// Time the solver itself ran (s): the wall time less the web
+        /// runner's frames drawn in between (equal to it on the desktop,
+        /// where the job has its own thread).
+        solver_s: f64,
     },
     /// One case of a sweep finished.
     SweepCase {
@@ -97,6 +107,8 @@ struct Backend {
 struct Backend {
     driver: JobDriver,
     ctx: Option<egui::Context>,
+    /// When the last solver slice ended (the time since is the drawing's).
+    last_slice_end: Option<Instant>,
 }
 
 /// The runner (UI side).
@@ -251,6 +263,7 @@ impl Backend {
         Self {
             driver: JobDriver::new(kind),
             ctx,
+            last_slice_end: None,
         }
     }
 
@@ -260,7 +273,11 @@ impl Backend {
     /// One slice of the solver; the next frame is asked for while it runs.
     fn receive(&mut self) -> (Vec<RunMsg>, bool) {
         let never = std::sync::atomic::AtomicBool::new(false);
-        let out = self.driver.advance(WEB_SLICE, &never);
+        let drawing = self.last_slice_end.map_or(WEB_SLICE, |t| t.elapsed());
+        let out = self
+            .driver
+            .advance(drawing.clamp(WEB_SLICE, WEB_SLICE_MAX), &never);
+        self.last_slice_end = Some(Instant::now());
         if !self.driver.is_finished() {
             if let Some(c) = &self.ctx {
                 c.request_repaint();

@@ -58,6 +58,8 @@ pub struct RunResult {
     pub result: CycleResult,
     /// Wall time (s).
     pub wall_s: f64,
+    /// The solver's own time (s; see [`RunMsg::Done`]).
+    pub solver_s: f64,
 }
 
 impl RunResult {
@@ -271,6 +273,7 @@ impl ExplorerApp {
             preset_text: self.editor.toml_text(),
             result,
             wall_s: 0.0,
+            solver_s: 0.0,
         }));
     }
 
@@ -354,7 +357,11 @@ impl ExplorerApp {
             match m {
                 RunMsg::Progress { .. } => {}
                 RunMsg::Frames(f) => self.streaming = f,
-                RunMsg::Done { result, wall_s } => {
+                RunMsg::Done {
+                    result,
+                    wall_s,
+                    solver_s,
+                } => {
                     self.streaming.clear();
                     if let Some(Pending::Single {
                         params,
@@ -386,6 +393,7 @@ impl ExplorerApp {
                                     preset_text,
                                     result: *result,
                                     wall_s,
+                                    solver_s,
                                 }));
                                 self.say(msg, false);
                             }

@@ -58,6 +58,7 @@ pub fn status_json(app: &ExplorerApp) -> Value {
         "friction_power_w": s.mean_power_friction_W,
         "min_h_um": s.min_h_um,
         "wall_s": run.wall_s,
+        "solver_s": run.solver_s,
         "finite": finite,
         "playing": app.timeline.playing,
         "angle_deg": app.timeline.angle_deg,

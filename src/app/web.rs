@@ -64,7 +64,15 @@ pub fn start() {
                 eframe::WebOptions::default(),
                 Box::new(|cc| {
                     REPAINT.with(|r| *r.borrow_mut() = Some(cc.egui_ctx.clone()));
-                    Ok(Box::new(ExplorerApp::from_storage(cc.storage).with_3d(cc)))
+                    let mut app = ExplorerApp::from_storage(cc.storage).with_3d(cc);
+                    // `?preset=NAME` opens a shipped preset instead of the
+                    // saved state (links to a case; the browser benchmark).
+                    if let Some(name) = query_preset() {
+                        if let Some(e) = app.presets.iter().find(|e| e.name == name).cloned() {
+                            app.load_entry(&e);
+                        }
+                    }
+                    Ok(Box::new(app))
                 }),
             )
             .await;
@@ -84,6 +92,17 @@ pub fn start() {
             }
         }
     });
+}
+
+/// The value of `preset=` in the page's query string, if any.
+fn query_preset() -> Option<String> {
+    let search = web_sys::window()?.location().search().ok()?;
+    search
+        .trim_start_matches('?')
+        .split('&')
+        .find_map(|kv| kv.strip_prefix("preset="))
+        .map(str::to_string)
+        .filter(|v| !v.is_empty())
 }
 
 fn document() -> Option<web_sys::Document> {
