@@ -2,7 +2,8 @@
 //! (rigid surfaces, and elastic ones weakly and strongly coupled), and
 //! one engine cycle of the rigid ring and of the flexible ring (uniform
 //! pressure, as shipped, and with a non-uniform installed pressure) on the
-//! shipped motored preset. Run with `cargo bench`.
+//! shipped motored preset, and of the flexible ring on the distorted one.
+//! Run with `cargo bench`.
 
 use ringlab::model::bench_case::mid_stroke_station as station;
 use ringlab::model::{CycleStepper, ModelKind, Params, StepStatus};
@@ -13,8 +14,12 @@ fn main() {
 }
 
 fn params() -> Params {
+    preset("crf450r_motored.toml")
+}
+
+fn preset(name: &str) -> Params {
     let lp = load_preset(
-        concat!(env!("CARGO_MANIFEST_DIR"), "/presets/crf450r_motored.toml"),
+        &format!("{}/presets/{name}", env!("CARGO_MANIFEST_DIR")),
         &[],
     )
     .expect("preset");
@@ -105,4 +110,11 @@ fn flexible_cycle_pressure_distribution(bencher: divan::Bencher) {
     p.model = ModelKind::Flexible;
     p.ring.pressure_fourier = vec![(2, 0.2), (3, 0.1), (4, 0.1)];
     cycle(bencher, p);
+}
+
+/// The flexible ring on the distorted motored preset (orders 2/3/4 of
+/// 8/5/3 µm at TDC): every station its own film, solved on all cores.
+#[divan::bench(sample_count = 3)]
+fn flexible_cycle_distorted_bore(bencher: divan::Bencher) {
+    cycle(bencher, preset("crf450r_motored_distorted.toml"));
 }

@@ -245,8 +245,10 @@ mod tests {
             .any(|m| matches!(m, RunMsg::Frames(f) if !f.is_empty())));
         match msgs.last() {
             Some(RunMsg::Done { result, .. }) => {
-                // Three cycles: the start-up one from −270° (630 steps), two whole.
-                assert_eq!(result.summary.steps, 630 + 2 * 720);
+                // Two cycles: the start-up one from −270° (630 steps) and
+                // one whole, which starts where the next would (the state
+                // test of docs/model.md §10).
+                assert_eq!(result.summary.steps, 630 + 720);
                 assert!(result.summary.mean_power_friction_W.is_finite());
             }
             other => panic!("the job ends with Done, not {other:?}"),

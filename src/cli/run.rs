@@ -216,11 +216,12 @@ fn print_report(r: &CycleResult, p: &crate::model::Params) {
         .collect();
     print!("{}", format_table(&header, &rows));
     println!(
-        "mean friction power {} W (viscous {} W, boundary {} W = {:.0} %), energy {} J/cycle, FMEP {} kPa",
+        "mean friction power {} W (viscous {} W, boundary {} W = {} %), energy {} J/cycle, FMEP {} kPa",
         sig(s.mean_power_friction_W, 4),
         sig(s.mean_power_viscous_W, 4),
         sig(s.mean_power_boundary_W, 4),
-        100.0 * s.boundary_share,
+        // Two significant figures: a share of 0.54 % is not "1 %".
+        sig(100.0 * s.boundary_share, 2),
         sig(s.energy_friction_J, 4),
         sig(s.fmep_friction_kPa, 3)
     );

@@ -241,6 +241,34 @@ impl FlexibleRing {
         Ok(ring)
     }
 
+    /// The state the next step starts from, for the stepper's periodicity
+    /// test, as groups of like quantities with the magnitude below which a
+    /// group counts as zero: the clearance history (m), and the ring's
+    /// radial displacement (m), velocity (m/s) and acceleration (m/s²) at
+    /// the stations, which hold its modal state. A round ring's deflection
+    /// is round-off, so each is measured against at least 1 nm (and 1 nm
+    /// per step, per step²: `dt_s` the step).
+    pub fn periodic_state(&self, dt_s: f64) -> Vec<(Vec<f64>, f64)> {
+        let n = self.theta.len();
+        let (mut u, mut v, mut a) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        let read = self
+            .modal
+            .radial_displacement_into(&self.state, &mut u)
+            .and_then(|()| self.modal.radial_velocity_into(&self.state, &mut v))
+            .and_then(|()| self.modal.radial_acceleration_into(&self.state, &mut a));
+        if read.is_err() {
+            // Not comparable: the stepper then relies on the h_m test.
+            return Vec::new();
+        }
+        const NM: f64 = 1e-9;
+        vec![
+            (self.history.values(), 0.0),
+            (u, NM),
+            (v, NM / dt_s),
+            (a, NM / (dt_s * dt_s)),
+        ]
+    }
+
     /// Reads the bore at axial position z (m), travelling at dz/dt (m/s),
     /// and sets the elastic load departure for the mean line load p̄_e b
     /// (N/m) there.

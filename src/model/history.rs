@@ -98,6 +98,11 @@ impl History {
         }
     }
 
+    /// The stored clearances h1, h2, h3 (m; absent ones left out).
+    pub fn values(&self) -> Vec<f64> {
+        [self.h1, self.h2, self.h3].into_iter().flatten().collect()
+    }
+
     /// A first-guess extrapolation of the next value (as if the steps were
     /// equal).
     pub fn predict(&self) -> Option<f64> {

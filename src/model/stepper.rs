@@ -63,7 +63,9 @@ pub struct Progress {
     pub max_cycles: usize,
     /// Periodicity residual of the last complete cycle (NaN before the second).
     pub last_residual: f64,
-    /// Estimated fraction done, assuming periodicity after three cycles.
+    /// Estimated fraction done, assuming periodicity after two cycles (the
+    /// start-up cycle and one whole one: the shipped presets' rigid and
+    /// flexible runs).
     pub fraction: f64,
 }
 
@@ -183,6 +185,8 @@ pub struct CycleStepper {
     frames: Vec<Frame>,
     fields: Vec<FieldFrame>,
     prev_h: Vec<f64>,
+    /// The state the last cycle ended in (see [`CycleStepper::cycle_state`]).
+    prev_state: Vec<(Vec<f64>, f64)>,
     /// h_m over the cycle before the previous one (period-2 check).
     prev2_h: Vec<f64>,
     /// The periodicity residuals of the last two cycles.
@@ -250,6 +254,7 @@ impl CycleStepper {
             frames: Vec::with_capacity(steps_per_cycle),
             fields: Vec::new(),
             prev_h: Vec::new(),
+            prev_state: Vec::new(),
             prev2_h: Vec::new(),
             residual_last: f64::NAN,
             residual_two_back: f64::NAN,
@@ -302,7 +307,7 @@ impl CycleStepper {
     /// Progress of the run.
     pub fn progress(&self) -> Progress {
         let max_cycles = self.params.numerics.max_cycles;
-        let expected = 3.0_f64.min(max_cycles as f64).max(self.cycle as f64);
+        let expected = 2.0_f64.min(max_cycles as f64).max(self.cycle as f64);
         let done = (self.cycle - 1) as f64 + self.step as f64 / self.steps_per_cycle as f64;
         Progress {
             cycle: self.cycle,
@@ -447,6 +452,35 @@ impl CycleStepper {
         self.end_cycle()
     }
 
+    /// The state the next step starts from, in groups of like quantities:
+    /// the ring's (clearance history, and for the flexible ring its modal
+    /// coordinates, velocities and accelerations) and the blow-by
+    /// network's (gas pressures, the last friction, the ring's seat and
+    /// the transient window left). The films' warm starts are left out:
+    /// they change only the solver's path, not its answer.
+    fn cycle_state(&self) -> Vec<(Vec<f64>, f64)> {
+        let dt_s = self.params.numerics.crank_step_deg / 360.0 * self.kin.revolution_time_s();
+        let mut groups = match &self.ring {
+            RingState::Rigid(r) => vec![(r.history().values(), 0.0)],
+            RingState::Flexible(r) => r.periodic_state(dt_s),
+        };
+        if groups.is_empty() {
+            return groups;
+        }
+        if let Some(g) = &self.gas {
+            groups.push((g.state.pressure_pa.to_vec(), 1.0));
+            groups.push((vec![g.last_friction_n], 1e-6));
+            let seat = match g.state.seat {
+                None => 0.0,
+                Some(crate::physics::gas::RingSeat::Upper) => 1.0,
+                Some(crate::physics::gas::RingSeat::Lower) => 2.0,
+            };
+            groups.push((vec![seat], 1.0));
+            groups.push((vec![g.state.transient_left_s], dt_s));
+        }
+        groups
+    }
+
     fn end_cycle(&mut self) -> Result<StepStatus, SolveError> {
         let h: Vec<f64> = self.frames.iter().map(|f| f.h_m_m).collect();
         let against = |prev: &[f64]| {
@@ -462,7 +496,19 @@ impl CycleStepper {
                 f64::NAN
             }
         };
-        let residual = against(&self.prev_h);
+        // Two tests of periodicity, the cycle taken as periodic when either
+        // holds: h_m over this cycle against the last one; and the state
+        // the next cycle starts from against the one this cycle started
+        // from. The model is deterministic, so a cycle that starts where
+        // the last one did repeats it: when the state is within the
+        // tolerance, so is the next cycle (the start-up cycle usually
+        // forgets its guessed start within the cycle, so this saves the
+        // third cycle that the first test needs to see it).
+        let state = self.cycle_state();
+        let state_residual = state_change(&state, &self.prev_state);
+        self.prev_state = state;
+        let curve_residual = against(&self.prev_h);
+        let residual = curve_residual.min(state_residual);
         // A cycle that repeats the one two back but not the last: the run
         // has settled into an alternation of two cycles (flank switching
         // with the blow-by network can do this); more cycles change nothing.
@@ -470,13 +516,15 @@ impl CycleStepper {
         self.last_residual = residual;
         let tol = self.params.numerics.periodicity_tol;
         let periodic = residual < tol;
+        // The alternation test below keeps to the h_m curves.
+        let residual_curves = curve_residual;
         // Told apart from an alternation that is still dying away (which
         // would shrink the residual against the last cycle by q² every two
         // cycles): that residual must have held within 5 % over two cycles.
         let steady = self.residual_two_back.is_finite()
-            && (residual - self.residual_two_back).abs() < 0.05 * residual;
+            && (residual_curves - self.residual_two_back).abs() < 0.05 * residual_curves;
         let alternating = two_cycle_residual < tol && steady;
-        self.residual_two_back = std::mem::replace(&mut self.residual_last, residual);
+        self.residual_two_back = std::mem::replace(&mut self.residual_last, residual_curves);
         let cycle = self.cycle;
         let last = periodic || alternating || cycle >= self.params.numerics.max_cycles;
         {
@@ -547,4 +595,64 @@ impl CycleStepper {
 /// Runs a whole solve without progress reporting.
 pub fn solve(params: Params) -> Result<CycleResult, SolveError> {
     CycleStepper::new(params)?.run_to_end(&AtomicBool::new(false), |_| {})
+}
+
+/// How far `state` is from `prev` (both from [`CycleStepper::cycle_state`]):
+/// the largest change in any group relative to that group's largest
+/// magnitude, or its floor if that is larger (so each group is measured on
+/// its own scale, and noise below the floor counts as zero); NaN when there
+/// is nothing to compare against.
+fn state_change(state: &[(Vec<f64>, f64)], prev: &[(Vec<f64>, f64)]) -> f64 {
+    if prev.len() != state.len() || prev.is_empty() {
+        return f64::NAN;
+    }
+    let mut worst: f64 = 0.0;
+    for ((a, floor), (b, _)) in state.iter().zip(prev) {
+        // A non-finite value makes the state not comparable.
+        if a.len() != b.len() || a.iter().chain(b).any(|v| !v.is_finite()) {
+            return f64::NAN;
+        }
+        let scale = a.iter().chain(b).fold(*floor, |m, v| m.max(v.abs()));
+        if scale == 0.0 {
+            continue;
+        }
+        let d = a
+            .iter()
+            .zip(b)
+            .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()));
+        // NaN-safe: a NaN change makes the state not comparable.
+        worst = if d.is_nan() {
+            f64::NAN
+        } else {
+            worst.max(d / scale)
+        };
+        if worst.is_nan() {
+            return f64::NAN;
+        }
+    }
+    worst
+}
+
+#[cfg(test)]
+mod tests {
+    use super::state_change;
+
+    /// Each group is measured on its own scale, noise below a group's
+    /// floor counts as zero, and a missing or mismatched state is not
+    /// comparable (NaN).
+    #[test]
+    fn state_change_per_group() {
+        let a = vec![(vec![1e-6, 2e-6], 0.0), (vec![1e5, 2e5], 1.0)];
+        let b = vec![(vec![1.001e-6, 2e-6], 0.0), (vec![1e5, 2.0002e5], 1.0)];
+        let d = state_change(&a, &b);
+        assert!((d - 1e-9 / 2e-6).abs() < 1e-12, "{d}");
+        // Round-off of a round ring's deflection against a 1 nm floor.
+        let n = vec![(vec![3e-24, -1e-23], 1e-9)];
+        let m = vec![(vec![-2e-24, 4e-24], 1e-9)];
+        assert!(state_change(&n, &m) < 1e-13);
+        assert!(state_change(&a, &[]).is_nan());
+        assert!(state_change(&a, &n).is_nan());
+        let nan = vec![(vec![f64::NAN, 2e-6], 0.0), (vec![1e5, 2e5], 1.0)];
+        assert!(state_change(&nan, &a).is_nan());
+    }
 }
