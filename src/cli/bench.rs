@@ -97,15 +97,18 @@ fn time_runs(
     repeat: usize,
     pool: Option<&rayon::ThreadPool>,
 ) -> anyhow::Result<Timing> {
-    let (mut first, mut total, mut cycles) = (Vec::new(), Vec::new(), 0);
+    let (mut first, mut total, mut per_cycle, mut cycles) = (Vec::new(), Vec::new(), Vec::new(), 0);
+    // A whole cycle's steps (the start-up cycle is shorter).
+    let steps_per_cycle = (720.0 / p.numerics.crank_step_deg).round().max(1.0);
     for _ in 0..repeat.max(1) {
         let stepper = CycleStepper::new(p.clone())?;
-        let (f, t, c) = match pool {
+        let (f, t, c, steps) = match pool {
             Some(pool) => pool.install(|| run_timed(stepper))?,
             None => run_timed(stepper)?,
         };
         first.push(f * 1e3);
         total.push(t * 1e3);
+        per_cycle.push(t * 1e3 * steps_per_cycle / steps.max(1) as f64);
         cycles = c;
     }
     let median = |v: &mut Vec<f64>| {
@@ -114,15 +117,16 @@ fn time_runs(
     };
     let converged_ms = median(&mut total);
     Ok(Timing {
-        per_cycle_ms: converged_ms / cycles.max(1) as f64,
+        per_cycle_ms: median(&mut per_cycle),
         first_cycle_ms: median(&mut first),
         converged_ms,
         cycles,
     })
 }
 
-/// One run to the end: (s to the first complete cycle, s to the end, cycles).
-fn run_timed(mut stepper: CycleStepper) -> anyhow::Result<(f64, f64, usize)> {
+/// One run to the end: (s to the first complete cycle, s to the end,
+/// cycles, steps).
+fn run_timed(mut stepper: CycleStepper) -> anyhow::Result<(f64, f64, usize, usize)> {
     let t0 = Instant::now();
     let mut first = None;
     loop {
@@ -136,5 +140,6 @@ fn run_timed(mut stepper: CycleStepper) -> anyhow::Result<(f64, f64, usize)> {
     }
     let total = t0.elapsed().as_secs_f64();
     let cycles = stepper.result().map_or(1, |r| r.summary.cycles);
-    Ok((first.unwrap_or(total), total, cycles))
+    let steps = stepper.result().map_or(1, |r| r.summary.steps);
+    Ok((first.unwrap_or(total), total, cycles, steps))
 }
