@@ -167,6 +167,8 @@ pub struct FlexibleRing {
     /// state equals an earlier station's, [`SAME_STATE_TOL`]).
     rep: Vec<usize>,
     delta: Vec<f64>,
+    /// Each station's last film solve time (s), for the parallel split.
+    solve_cost_s: Vec<f64>,
 }
 
 impl FlexibleRing {
@@ -232,6 +234,7 @@ impl FlexibleRing {
             states: Vec::with_capacity(n),
             rep: (0..n).collect(),
             delta: vec![0.0; n],
+            solve_cost_s: vec![0.0; n],
         };
         ring.set_position(
             0.0,
@@ -554,7 +557,13 @@ impl FlexibleRing {
                 });
             }
             group_same_states(&self.states, dt, &mut self.rep);
-            match solve_stations(&mut self.stations, &self.states, &self.rep, &mut self.loads) {
+            match solve_stations(
+                &mut self.stations,
+                &self.states,
+                &self.rep,
+                &mut self.loads,
+                &mut self.solve_cost_s,
+            ) {
                 Ok(()) => {}
                 Err(e) if e.is_unbounded_pressure() => {
                     // Some station's film has no finite pressure at this
@@ -876,11 +885,17 @@ const MIN_PARALLEL_SOLVES: usize = 4;
 
 /// Solves the film at every station that is its own representative (in
 /// parallel on native builds) and copies the loads to the others.
+/// `cost_s` holds each station's last solve time (s): the parallel solves
+/// split the stations into one contiguous block per thread of about equal
+/// cost. (Equal numbers of stations would not do: a ring symmetric about
+/// the gap has all its representatives in the first half, so one thread
+/// did all the solves and two threads ran slower than one.)
 fn solve_stations(
     stations: &mut [Conjunction],
     states: &[StationState],
     rep: &[usize],
     out: &mut [StationLoads],
+    cost_s: &mut [f64],
 ) -> Result<(), crate::physics::reynolds::FilmError> {
     // Threads pay only with several solves to share, and only in blocks:
     // one rayon task per ~5 µs warm solve cost 3× the serial time here
@@ -888,28 +903,35 @@ fn solve_stations(
     #[cfg(not(target_arch = "wasm32"))]
     if rep.iter().enumerate().filter(|(j, r)| j == *r).count() >= MIN_PARALLEL_SOLVES {
         use rayon::prelude::*;
-        // One contiguous block of stations per thread, as explicit chunks:
-        // `with_min_len(⌈n/threads⌉)` refuses to split 37 stations into
-        // 19 + 18 and ran everything on one thread. (Finer blocks, for
-        // load balance, measured slower: 2, 4, 6 blocks per thread took
-        // 7 %, 14 % and 18 % longer on the distorted preset.)
-        let chunk = stations.len().div_ceil(rayon::current_num_threads()).max(1);
-        stations
-            .par_chunks_mut(chunk)
-            .zip(out.par_chunks_mut(chunk))
-            .enumerate()
-            .try_for_each(|(b, (cs, os))| {
-                for (i, (c, o)) in cs.iter_mut().zip(os.iter_mut()).enumerate() {
-                    let j = b * chunk + i;
-                    if rep[j] == j {
-                        *o = c.loads(&states[j])?;
-                    }
+        let bounds = balanced_blocks(cost_s, rep, rayon::current_num_threads());
+        // The blocks as disjoint slices (explicit: rayon's `with_min_len`
+        // refused to split 37 stations into 19 + 18 and ran them on one
+        // thread; finer blocks measured slower).
+        let mut parts = Vec::with_capacity(bounds.len());
+        let (mut s_rest, mut o_rest, mut c_rest) = (stations, &mut out[..], &mut cost_s[..]);
+        for w in bounds.windows(2) {
+            let len = w[1] - w[0];
+            let (s, sr) = std::mem::take(&mut s_rest).split_at_mut(len);
+            let (o, or) = std::mem::take(&mut o_rest).split_at_mut(len);
+            let (c, cr) = std::mem::take(&mut c_rest).split_at_mut(len);
+            parts.push((w[0], s, o, c));
+            (s_rest, o_rest, c_rest) = (sr, or, cr);
+        }
+        parts.into_par_iter().try_for_each(|(first, s, o, c)| {
+            for i in 0..s.len() {
+                let j = first + i;
+                if rep[j] == j {
+                    let t0 = std::time::Instant::now();
+                    o[i] = s[i].loads(&states[j])?;
+                    c[i] = t0.elapsed().as_secs_f64();
                 }
-                Ok(())
-            })?;
+            }
+            Ok::<(), crate::physics::reynolds::FilmError>(())
+        })?;
         copy_shared(rep, out);
         return Ok(());
     }
+    let _ = &cost_s;
     for (j, (c, o)) in stations.iter_mut().zip(out.iter_mut()).enumerate() {
         if rep[j] == j {
             *o = c.loads(&states[j])?;
@@ -919,11 +941,65 @@ fn solve_stations(
     Ok(())
 }
 
+/// Block boundaries 0 = b₀ < b₁ < … < b_k = n (k ≤ `blocks`) that split the
+/// stations into contiguous blocks of about equal cost: each solved
+/// station costs its last solve time (at least 1 ns, so that unknown
+/// costs split evenly), a station sharing another's solve nothing.
+#[cfg(not(target_arch = "wasm32"))]
+fn balanced_blocks(cost_s: &[f64], rep: &[usize], blocks: usize) -> Vec<usize> {
+    let n = cost_s.len();
+    let own = |j: usize| {
+        if rep[j] == j {
+            cost_s[j].max(1e-9)
+        } else {
+            0.0
+        }
+    };
+    let total: f64 = (0..n).map(own).sum();
+    let blocks = blocks.clamp(1, n.max(1));
+    let mut bounds = vec![0];
+    let mut acc = 0.0;
+    for j in 0..n {
+        acc += own(j);
+        let next = bounds.len() as f64 * total / blocks as f64;
+        if acc >= next && bounds.len() < blocks && j + 1 < n {
+            bounds.push(j + 1);
+        }
+    }
+    bounds.push(n);
+    bounds.dedup();
+    bounds
+}
+
 /// Gives each station that shares a solve its representative's loads.
 fn copy_shared(rep: &[usize], out: &mut [StationLoads]) {
     for j in 0..out.len() {
         if rep[j] != j {
             out[j] = out[rep[j]];
         }
+    }
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod tests {
+    use super::balanced_blocks;
+
+    /// A ring symmetric about its gap: stations 19–36 share the solves of
+    /// 17–0, so an even split by cost puts the boundary near the middle of
+    /// the representatives (station 9 or 10), not of the stations.
+    #[test]
+    fn blocks_balance_the_solves_not_the_stations() {
+        let n = 37;
+        let rep: Vec<usize> = (0..n).map(|j| if j > 18 { n - 1 - j } else { j }).collect();
+        let cost = vec![5e-6; n];
+        let b = balanced_blocks(&cost, &rep, 2);
+        assert_eq!(b.len(), 3, "{b:?}");
+        assert!((9..=11).contains(&b[1]), "{b:?}");
+        // Unknown costs (zeros) split evenly; one block is the whole ring.
+        assert_eq!(balanced_blocks(&[0.0; 4], &[0, 1, 2, 3], 2), vec![0, 2, 4]);
+        assert_eq!(balanced_blocks(&[1.0; 4], &[0, 1, 2, 3], 1), vec![0, 4]);
+        // A costly station gets a block of its own.
+        let b = balanced_blocks(&[1.0, 1e-6, 1e-6, 1e-6], &[0, 1, 2, 3], 2);
+        assert_eq!(b, vec![0, 1, 4]);
     }
 }
