@@ -8,7 +8,7 @@
 //! native-only).
 
 use super::plot_spec::PlotSpec;
-use super::state::RunResult;
+use super::run_result::RunResult;
 use crate::model::CycleResult;
 use crate::output::{cycle_csv, fields_csv, summary_json, write_atomic};
 use serde::{Deserialize, Serialize};

@@ -4,10 +4,12 @@
 //! case, the final result). The native runner calls it in a loop on a
 //! background thread (50 ms slices); the web runner, which has no threads,
 //! calls it once per frame with about 10 ms ([`super::runner`]). Both see
-//! the same messages in the same order.
+//! the same messages in the same order. The job protocol ([`JobKind`] in,
+//! [`RunMsg`] out) lives here too.
 
-use super::runner::{JobKind, RunMsg, SNAPSHOT_INTERVAL};
-use crate::model::{CycleStepper, FieldCapture, Params, SolveError, StepStatus};
+use crate::model::{
+    CycleResult, CycleStepper, FieldCapture, Frame, Params, SolveError, StepStatus,
+};
 use std::collections::VecDeque;
 use std::sync::atomic::{AtomicBool, Ordering};
 use web_time::{Duration, Instant};
@@ -17,6 +19,65 @@ struct Case {
     stepper: CycleStepper,
     /// Sweep value (NaN for a single run).
     value: f64,
+}
+
+/// How often the driver sends a snapshot of the frames so far.
+pub const SNAPSHOT_INTERVAL: Duration = Duration::from_millis(50);
+
+/// What a job runs.
+#[derive(Debug, Clone)]
+pub enum JobKind {
+    /// One run, capturing all fields (for the animation).
+    Single(Box<Params>),
+    /// A sweep: runs in sequence, no fields (their summaries are plotted).
+    Sweep {
+        /// The key varied.
+        key: String,
+        /// (value, parameters) of each case.
+        cases: Vec<(f64, Params)>,
+    },
+}
+
+/// A message from the runner thread.
+#[derive(Debug)]
+pub enum RunMsg {
+    /// Fraction done (0…1), cycle and elapsed seconds.
+    Progress {
+        /// Fraction of the whole job.
+        fraction: f64,
+        /// Current cycle of the current case.
+        cycle: usize,
+        /// Seconds since the job started.
+        elapsed_s: f64,
+    },
+    /// The frames of the cycle in progress (single runs).
+    Frames(Vec<Frame>),
+    /// A single run finished.
+    Done {
+        /// The result (fields of every step).
+        result: Box<CycleResult>,
+        /// Wall time (s).
+        wall_s: f64,
+        /// Time the solver itself ran (s): the wall time less the web
+        /// runner's frames drawn in between (equal to it on the desktop,
+        /// where the job has its own thread).
+        solver_s: f64,
+    },
+    /// One case of a sweep finished.
+    SweepCase {
+        /// Index of the case.
+        index: usize,
+        /// The value of the varied key.
+        value: f64,
+        /// Its summary.
+        summary: Box<crate::model::Summary>,
+    },
+    /// A sweep finished.
+    SweepDone,
+    /// The job failed.
+    Failed(String),
+    /// The job was cancelled.
+    Cancelled,
 }
 
 /// A job in progress (see the module docs).

@@ -27,6 +27,7 @@ pub mod plot_spec;
 pub mod polar;
 pub mod presets;
 pub mod ring3d;
+pub mod run_result;
 pub mod runner;
 pub mod schematic;
 pub mod state;
@@ -36,7 +37,8 @@ pub mod timeline;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 
-pub use state::{ExplorerApp, RunResult, Tab};
+pub use run_result::RunResult;
+pub use state::{ExplorerApp, Tab};
 
 /// Opens the explorer window on the default preset (or the saved state).
 #[cfg(not(target_arch = "wasm32"))]

@@ -10,8 +10,9 @@
 //!
 //! [`CycleStepper`]: crate::model::CycleStepper
 
-use super::job::JobDriver;
-use crate::model::{CycleResult, Frame, Params};
+#[cfg(not(target_arch = "wasm32"))]
+use super::job::SNAPSHOT_INTERVAL;
+use super::job::{JobDriver, JobKind, RunMsg};
 #[cfg(not(target_arch = "wasm32"))]
 use std::sync::{
     atomic::{AtomicBool, Ordering},
@@ -19,9 +20,6 @@ use std::sync::{
     Arc,
 };
 use web_time::{Duration, Instant};
-
-/// How often the driver sends a snapshot of the frames so far.
-pub const SNAPSHOT_INTERVAL: Duration = Duration::from_millis(50);
 
 /// The solver time per frame on the web, at least.
 pub const WEB_SLICE: Duration = Duration::from_millis(10);
@@ -31,62 +29,6 @@ pub const WEB_SLICE: Duration = Duration::from_millis(10);
 /// solver gets as long as the drawing took, up to this, so that it keeps
 /// about half the thread without the page becoming sluggish.
 pub const WEB_SLICE_MAX: Duration = Duration::from_millis(40);
-
-/// What a job runs.
-#[derive(Debug, Clone)]
-pub enum JobKind {
-    /// One run, capturing all fields (for the animation).
-    Single(Box<Params>),
-    /// A sweep: runs in sequence, no fields (their summaries are plotted).
-    Sweep {
-        /// The key varied.
-        key: String,
-        /// (value, parameters) of each case.
-        cases: Vec<(f64, Params)>,
-    },
-}
-
-/// A message from the runner thread.
-#[derive(Debug)]
-pub enum RunMsg {
-    /// Fraction done (0…1), cycle and elapsed seconds.
-    Progress {
-        /// Fraction of the whole job.
-        fraction: f64,
-        /// Current cycle of the current case.
-        cycle: usize,
-        /// Seconds since the job started.
-        elapsed_s: f64,
-    },
-    /// The frames of the cycle in progress (single runs).
-    Frames(Vec<Frame>),
-    /// A single run finished.
-    Done {
-        /// The result (fields of every step).
-        result: Box<CycleResult>,
-        /// Wall time (s).
-        wall_s: f64,
-        /// Time the solver itself ran (s): the wall time less the web
-        /// runner's frames drawn in between (equal to it on the desktop,
-        /// where the job has its own thread).
-        solver_s: f64,
-    },
-    /// One case of a sweep finished.
-    SweepCase {
-        /// Index of the case.
-        index: usize,
-        /// The value of the varied key.
-        value: f64,
-        /// Its summary.
-        summary: Box<crate::model::Summary>,
-    },
-    /// A sweep finished.
-    SweepDone,
-    /// The job failed.
-    Failed(String),
-    /// The job was cancelled.
-    Cancelled,
-}
 
 struct Job {
     id: u64,

@@ -6,12 +6,14 @@ use super::compare::{Compare, CompareAction, KeptSave, SweepState};
 use super::cycle_plots::cycle_plots_ui;
 use super::export::{self, ExportAction, ExportState};
 use super::fields::{field_map_ui, profile_ui, FieldKind};
+use super::job::{JobKind, RunMsg};
 use super::modes::{compute_modes, ModesData, ModesView};
 use super::params_panel::{with_value, EditorSave, ParamEditor};
 use super::plot_spec::{cycle_specs, PlotSpec, Source};
 use super::presets::{list_presets, PresetEntry};
 use super::ring3d::{Ring3dData, Ring3dView};
-use super::runner::{JobKind, RunMsg, Runner};
+use super::run_result::RunResult;
+use super::runner::Runner;
 use super::timeline::Timeline;
 use crate::model::{CycleResult, Frame, Params};
 use egui::{Color32, RichText, Vec2};
@@ -46,27 +48,6 @@ impl Tab {
         (Tab::Compare, "Compare"),
         (Tab::Export, "Export"),
     ];
-}
-
-/// A complete run: its parameters, preset and result.
-pub struct RunResult {
-    /// Parameters it ran.
-    pub params: Params,
-    /// The preset it ran (TOML).
-    pub preset_text: String,
-    /// The result (last cycle, every field).
-    pub result: CycleResult,
-    /// Wall time (s).
-    pub wall_s: f64,
-    /// The solver's own time (s; see [`RunMsg::Done`]).
-    pub solver_s: f64,
-}
-
-impl RunResult {
-    /// Composite roughness σ (µm).
-    pub fn sigma_um(&self) -> f64 {
-        self.params.sigma_m * 1e6
-    }
 }
 
 /// What is persisted between launches.
@@ -211,6 +192,21 @@ impl ExplorerApp {
         let mut app = Self::default();
         app.editor.load_text(label, text, base_dir)?;
         Ok(app)
+    }
+
+    /// What the machine-readable status reports (`super::status`).
+    pub fn status_view(&self) -> super::status::StatusView<'_> {
+        super::status::StatusView {
+            running: self.runner.is_running(),
+            fraction: self.runner.fraction,
+            cycle: self.runner.cycle,
+            sweep: self.runner.is_sweep(),
+            streamed_frames: self.streaming.len(),
+            error: self.status.error.then_some(self.status.text.as_str()),
+            result: self.result.as_deref(),
+            playing: self.timeline.playing,
+            angle_deg: self.timeline.angle_deg,
+        }
     }
 
     /// What to persist.
@@ -942,7 +938,7 @@ impl eframe::App for ExplorerApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         self.show(ui);
         #[cfg(target_arch = "wasm32")]
-        super::web::publish_status(super::status::status_json(self).to_string());
+        super::web::publish_status(super::status::status_json(&self.status_view()).to_string());
     }
 
     /// On the web eframe saves only on this interval and when the page

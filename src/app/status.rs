@@ -7,22 +7,45 @@
 //! `{"state":"failed","message":...}` after a failed run with no result,
 //! and `{"state":"idle"}` before the first run.
 
-use super::state::ExplorerApp;
+use super::run_result::RunResult;
 use serde_json::{json, Value};
 
-/// The status of `app` (see the module docs).
-pub fn status_json(app: &ExplorerApp) -> Value {
-    if app.runner.is_running() {
+/// What the status reports, read off the app by
+/// `ExplorerApp::status_view` (this module does not depend on the app).
+pub struct StatusView<'a> {
+    /// A job (run or sweep) is going.
+    pub running: bool,
+    /// Its fraction done (0…1) and current cycle.
+    pub fraction: f64,
+    /// The current cycle of the running job.
+    pub cycle: usize,
+    /// The running job is a sweep.
+    pub sweep: bool,
+    /// Frames streamed from the cycle in progress.
+    pub streamed_frames: usize,
+    /// The status line, when it reports an error.
+    pub error: Option<&'a str>,
+    /// The result shown.
+    pub result: Option<&'a RunResult>,
+    /// The timeline is playing, at this angle (°).
+    pub playing: bool,
+    /// The timeline's crank angle (°).
+    pub angle_deg: f64,
+}
+
+/// The status (see the module docs).
+pub fn status_json(v: &StatusView<'_>) -> Value {
+    if v.running {
         return json!({
             "state": "running",
-            "progress": app.runner.fraction,
-            "cycle": app.runner.cycle,
-            "sweep": app.runner.is_sweep(),
-            "streamed_frames": app.streaming.len(),
+            "progress": v.fraction,
+            "cycle": v.cycle,
+            "sweep": v.sweep,
+            "streamed_frames": v.streamed_frames,
         });
     }
-    let message = app.status.error.then(|| app.status.text.clone());
-    let Some(run) = &app.result else {
+    let message = v.error.map(str::to_string);
+    let Some(run) = v.result else {
         return match message {
             Some(m) => json!({ "state": "failed", "message": m }),
             None => json!({ "state": "idle" }),
@@ -60,8 +83,8 @@ pub fn status_json(app: &ExplorerApp) -> Value {
         "wall_s": run.wall_s,
         "solver_s": run.solver_s,
         "finite": finite,
-        "playing": app.timeline.playing,
-        "angle_deg": app.timeline.angle_deg,
+        "playing": v.playing,
+        "angle_deg": v.angle_deg,
         "message": message,
     })
 }
@@ -70,13 +93,35 @@ pub fn status_json(app: &ExplorerApp) -> Value {
 mod tests {
     use super::*;
 
+    fn idle<'a>() -> StatusView<'a> {
+        StatusView {
+            running: false,
+            fraction: 0.0,
+            cycle: 0,
+            sweep: false,
+            streamed_frames: 0,
+            error: None,
+            result: None,
+            playing: false,
+            angle_deg: 0.0,
+        }
+    }
+
     #[test]
     fn idle_before_a_run_and_failed_with_the_reason() {
-        let mut app = ExplorerApp::default();
-        assert_eq!(status_json(&app)["state"], "idle");
-        app.say("run failed: no", true);
-        let s = status_json(&app);
+        assert_eq!(status_json(&idle())["state"], "idle");
+        let failed = StatusView {
+            error: Some("run failed: no"),
+            ..idle()
+        };
+        let s = status_json(&failed);
         assert_eq!(s["state"], "failed");
         assert_eq!(s["message"], "run failed: no");
+        let running = StatusView {
+            running: true,
+            fraction: 0.5,
+            ..idle()
+        };
+        assert_eq!(status_json(&running)["state"], "running");
     }
 }

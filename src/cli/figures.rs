@@ -276,14 +276,21 @@ fn sweep_figures(
     Ok(())
 }
 
-/// `ringlab figures`.
-pub fn figures(a: &FiguresArgs) -> anyhow::Result<()> {
+/// The `--scale` check of `ringlab figures` (either form).
+pub fn check_scale(a: &FiguresArgs) -> anyhow::Result<()> {
     if !(a.scale > 0.0 && a.scale <= 8.0) {
         anyhow::bail!("--scale {} is out of range: allowed (0, 8]", a.scale);
     }
+    Ok(())
+}
+
+/// `ringlab figures INPUT` (without an input, `ringlab figures
+/// --reproduce-seed`: see [`super::reproduce`]).
+pub fn figures(a: &FiguresArgs) -> anyhow::Result<()> {
+    check_scale(a)?;
     let mut files = Vec::new();
     let Some(input) = a.input.as_ref() else {
-        return super::reproduce::reproduce_seed(a);
+        anyhow::bail!("ringlab figures needs an input (a run directory, sweep.csv or a preset)");
     };
     if input.is_dir() {
         run_figures(input, a.scale, &mut files)?;

@@ -67,7 +67,10 @@ where
         Some(Command::Sweep(a)) => sweep::sweep(&a),
         Some(Command::Modes(a)) => modes::modes(&a),
         Some(Command::Conform(a)) => conform::conform(&a),
-        Some(Command::Figures(a)) => figures::figures(&a),
+        Some(Command::Figures(a)) => match a.input {
+            Some(_) => figures::figures(&a),
+            None => figures::check_scale(&a).and_then(|()| reproduce::reproduce_seed(&a)),
+        },
         Some(Command::Bench(a)) => bench::bench(&a),
         None => {
             println!("ringlab: give a command (run, sweep, modes, conform, figures, bench); see `ringlab --help`.");

@@ -2,10 +2,10 @@
 //! [`BoreDistortion`]: Fourier orders constant or tabulated along the
 //! stroke, radial thermal growth, and a measured map from a CSV file.
 
+use super::checker::{read_text, Checker, FileReader};
 use super::error::PresetError;
 use super::load::LoadedPreset;
 use super::schema::{LinerSection, PerOrder};
-use super::validate::{read_text, Checker, FileReader};
 use crate::physics::bore::{BoreDistortion, DistortionMap, DistortionOrder};
 
 /// Largest |amplitude| of one order, and of a map value (µm): ten times

@@ -2,6 +2,7 @@
 //! `--set` overrides, and validation into SI [`crate::model::Params`].
 
 mod bore_input;
+mod checker;
 pub mod data_file;
 pub mod error;
 pub mod load;

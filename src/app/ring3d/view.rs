@@ -9,7 +9,7 @@ use super::render::{Ring3dCallback, SceneFrame};
 use super::scene::{self, ColourBy, DrawnRing, Scale};
 use crate::app::colormap::viridis;
 use crate::app::modes::ModesData;
-use crate::app::state::RunResult;
+use crate::app::run_result::RunResult;
 use crate::app::timeline::{nearest_index, stroke_name};
 use crate::model::{ModelKind, Params};
 use eframe::egui_wgpu;
