@@ -4,6 +4,7 @@
 mod bench;
 mod conform;
 mod figures;
+mod merge;
 mod modes;
 mod reproduce;
 mod run;
@@ -27,6 +28,8 @@ enum Command {
     Run(run::RunArgs),
     /// Runs a set of cases varying preset keys; one summary row per case.
     Sweep(sweep::SweepArgs),
+    /// Joins the tables of the shards of one `sweep --shard K/N` into DIR/sweep.csv.
+    Merge(merge::MergeArgs),
     /// SVG and PNG figures of a run directory, a sweep table or a preset.
     Figures(figures::FiguresArgs),
     /// The installed ring's in-plane natural frequencies and mode shapes.
@@ -65,6 +68,7 @@ where
     match cli.command {
         Some(Command::Run(a)) => run::run(&a),
         Some(Command::Sweep(a)) => sweep::sweep(&a),
+        Some(Command::Merge(a)) => merge::merge(&a),
         Some(Command::Modes(a)) => modes::modes(&a),
         Some(Command::Conform(a)) => conform::conform(&a),
         Some(Command::Figures(a)) => match a.input {

@@ -1,5 +1,11 @@
 //! `ringlab sweep`: the cartesian product of `--vary key=v1,v2,...` lists,
 //! run in parallel, one summary row per case in DIR/sweep.csv.
+//!
+//! With `--shard K/N` only the K-th of N deterministic parts of the product
+//! runs (cases K−1, K−1+N, K−1+2N, … in product order, so that shards mix
+//! cheap and dear cases alike), and DIR/shard.json records which cases
+//! they were; `ringlab merge` ([`super::merge`]) joins the shards' tables
+//! into the whole sweep's, checking that no case is missing or doubled.
 
 use super::run::write_outputs;
 use super::table::{format_table, sig};
@@ -22,37 +28,33 @@ pub struct SweepArgs {
     /// Output directory (default: out/<preset name>-sweep).
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Run only part K of N of the cases (K = 1…N), for batch schedulers
+    /// (a Slurm array task, a Kubernetes indexed job, GNU parallel); join
+    /// the parts with `ringlab merge`.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<String>,
 }
 
-/// The summary columns of a sweep table: (header, value).
-pub fn summary_columns(s: &Summary) -> Vec<(&'static str, f64)> {
-    vec![
-        ("mean_power_friction_W", s.mean_power_friction_W),
-        ("mean_power_viscous_W", s.mean_power_viscous_W),
-        ("mean_power_boundary_W", s.mean_power_boundary_W),
-        ("boundary_share", s.boundary_share),
-        ("energy_friction_J", s.energy_friction_J),
-        ("fmep_friction_kPa", s.fmep_friction_kPa),
-        ("min_h_um", s.min_h_um),
-        ("min_h_crank_deg", s.min_h_crank_deg),
-        ("mean_abs_friction_m45_45_N", s.mean_abs_friction_m45_45_N),
-        ("mean_abs_friction_m45_0_N", s.mean_abs_friction_m45_0_N),
-        ("mean_abs_friction_0_45_N", s.mean_abs_friction_0_45_N),
-        ("mean_strain_energy_J", s.mean_strain_energy_J),
-        ("mean_power_gas_W", s.mean_power_gas_W),
-        ("gas_to_friction_ratio", s.gas_to_friction_ratio),
-        ("blowby_kg_per_cycle", s.blowby_kg_per_cycle),
-        ("blowby_l_min", s.blowby_l_min),
-        ("cycles", s.cycles as f64),
-        ("periodicity_residual", s.periodicity_residual),
-        ("wall_time_s", s.wall_time_s),
-    ]
+/// Parses `--shard K/N` into (K, N), 1 ≤ K ≤ N.
+pub fn parse_shard(text: &str) -> anyhow::Result<(usize, usize)> {
+    let bad = || {
+        anyhow::anyhow!(
+            "--shard {text}: expected K/N with whole numbers 1 ≤ K ≤ N, e.g. --shard 2/8 (a 0-based task index i is --shard $((i+1))/N)"
+        )
+    };
+    let (k, n) = text.split_once('/').ok_or_else(bad)?;
+    let k: usize = k.trim().parse().map_err(|_| bad())?;
+    let n: usize = n.trim().parse().map_err(|_| bad())?;
+    if k == 0 || n == 0 || k > n {
+        return Err(bad());
+    }
+    Ok((k, n))
 }
 
-/// `ringlab sweep`.
-pub fn sweep(a: &SweepArgs) -> anyhow::Result<()> {
+/// The `--vary` axes: (key, values), in the order given.
+pub fn parse_axes(vary: &[String]) -> anyhow::Result<Vec<(String, Vec<String>)>> {
     let mut axes: Vec<(String, Vec<String>)> = Vec::new();
-    for v in &a.vary {
+    for v in vary {
         let (k, vals) = v.split_once('=').ok_or_else(|| {
             anyhow::anyhow!("--vary {v}: expected key=v1,v2,... e.g. engine.speed_rpm=3000,4000")
         })?;
@@ -66,9 +68,14 @@ pub fn sweep(a: &SweepArgs) -> anyhow::Result<()> {
         }
         axes.push((k.trim().to_string(), vals));
     }
-    // Cartesian product, first axis slowest.
+    Ok(axes)
+}
+
+/// The cartesian product of the axes, first axis slowest: each case's
+/// (key, value) pairs.
+pub fn product(axes: &[(String, Vec<String>)]) -> Vec<Vec<(String, String)>> {
     let mut cases: Vec<Vec<(String, String)>> = vec![vec![]];
-    for (k, vals) in &axes {
+    for (k, vals) in axes {
         cases = cases
             .into_iter()
             .flat_map(|c| {
@@ -80,15 +87,112 @@ pub fn sweep(a: &SweepArgs) -> anyhow::Result<()> {
             })
             .collect();
     }
-    // Validate every case before running any.
+    cases
+}
+
+/// The header line of sweep.csv for these axes.
+pub fn csv_header(keys: &[String]) -> String {
+    let mut csv = keys.join(",");
+    for h in SUMMARY_COLUMNS {
+        csv.push(',');
+        csv.push_str(h);
+    }
+    csv
+}
+
+/// One row of sweep.csv: the case's values, then its summary.
+fn csv_row(case: &[(String, String)], s: &Summary) -> String {
+    let vals: Vec<String> = case.iter().map(|(_, v)| v.clone()).collect();
+    let mut row = vals.join(",");
+    for (_, v) in summary_columns(s) {
+        row.push(',');
+        row.push_str(&if v.is_finite() {
+            format!("{v:.6e}")
+        } else {
+            "nan".into()
+        });
+    }
+    row
+}
+
+/// The summary columns of sweep.csv, after the varied keys.
+pub const SUMMARY_COLUMNS: [&str; 19] = [
+    "mean_power_friction_W",
+    "mean_power_viscous_W",
+    "mean_power_boundary_W",
+    "boundary_share",
+    "energy_friction_J",
+    "fmep_friction_kPa",
+    "min_h_um",
+    "min_h_crank_deg",
+    "mean_abs_friction_m45_45_N",
+    "mean_abs_friction_m45_0_N",
+    "mean_abs_friction_0_45_N",
+    "mean_strain_energy_J",
+    "mean_power_gas_W",
+    "gas_to_friction_ratio",
+    "blowby_kg_per_cycle",
+    "blowby_l_min",
+    "cycles",
+    "periodicity_residual",
+    "wall_time_s",
+];
+
+/// The summary columns of a sweep table: (header, value).
+pub fn summary_columns(s: &Summary) -> Vec<(&'static str, f64)> {
+    let values = [
+        s.mean_power_friction_W,
+        s.mean_power_viscous_W,
+        s.mean_power_boundary_W,
+        s.boundary_share,
+        s.energy_friction_J,
+        s.fmep_friction_kPa,
+        s.min_h_um,
+        s.min_h_crank_deg,
+        s.mean_abs_friction_m45_45_N,
+        s.mean_abs_friction_m45_0_N,
+        s.mean_abs_friction_0_45_N,
+        s.mean_strain_energy_J,
+        s.mean_power_gas_W,
+        s.gas_to_friction_ratio,
+        s.blowby_kg_per_cycle,
+        s.blowby_l_min,
+        s.cycles as f64,
+        s.periodicity_residual,
+        s.wall_time_s,
+    ];
+    SUMMARY_COLUMNS.into_iter().zip(values).collect()
+}
+
+/// `ringlab sweep`.
+pub fn sweep(a: &SweepArgs) -> anyhow::Result<()> {
+    let axes = parse_axes(&a.vary)?;
+    let shard = a.shard.as_deref().map(parse_shard).transpose()?;
+    let all = product(&axes);
+    let total = all.len();
+    // This shard's cases, by their index in the whole product.
+    let chosen: Vec<usize> = match shard {
+        Some((k, n)) => (k - 1..total).step_by(n).collect(),
+        None => (0..total).collect(),
+    };
+    let cases: Vec<Vec<(String, String)>> = chosen.iter().map(|&i| all[i].clone()).collect();
+    // Validate every case of the whole sweep before running any (a shard
+    // too: a bad case stops every shard alike, before any work is done).
     let mut prepared = Vec::new();
-    for case in &cases {
+    let mut next = chosen.iter().peekable();
+    for (i, case) in all.iter().enumerate() {
         let mut sets = a.sets.clone();
         sets.extend(case.iter().map(|(k, v)| format!("{k}={v}")));
         let (_, params) = super::load_params(&a.preset, None, &sets)?;
-        prepared.push((case.clone(), params));
+        if next.peek() == Some(&&i) {
+            next.next();
+            prepared.push((case.clone(), params));
+        }
     }
-    eprintln!("sweep: {} cases", prepared.len());
+    match shard {
+        Some((k, n)) => eprintln!("sweep: shard {k}/{n}: {} of {total} cases", prepared.len()),
+        None => eprintln!("sweep: {} cases", prepared.len()),
+    }
     let results: Vec<anyhow::Result<Summary>> = prepared
         .into_par_iter()
         .map(|(case, params)| {
@@ -110,26 +214,13 @@ pub fn sweep(a: &SweepArgs) -> anyhow::Result<()> {
         summaries.push(r?);
     }
     let keys: Vec<String> = axes.iter().map(|(k, _)| k.clone()).collect();
-    let mut csv = keys.join(",");
-    let cols = summary_columns(&summaries[0]);
-    for (h, _) in &cols {
-        csv.push(',');
-        csv.push_str(h);
-    }
+    let mut csv = csv_header(&keys);
     csv.push('\n');
     let mut rows = Vec::new();
     for (case, s) in cases.iter().zip(&summaries) {
-        let vals: Vec<String> = case.iter().map(|(_, v)| v.clone()).collect();
-        csv.push_str(&vals.join(","));
-        for (_, v) in summary_columns(s) {
-            csv.push(',');
-            csv.push_str(&if v.is_finite() {
-                format!("{v:.6e}")
-            } else {
-                "nan".into()
-            });
-        }
+        csv.push_str(&csv_row(case, s));
         csv.push('\n');
+        let vals: Vec<String> = case.iter().map(|(_, v)| v.clone()).collect();
         let mut row = vals.clone();
         row.push(sig(s.mean_power_friction_W, 4));
         row.push(format!("{:.0}", 100.0 * s.boundary_share));
@@ -147,7 +238,20 @@ pub fn sweep(a: &SweepArgs) -> anyhow::Result<()> {
             .unwrap_or_else(|| "sweep".into());
         PathBuf::from("out").join(format!("{stem}-sweep"))
     });
-    write_outputs(&dir, &[("sweep.csv", csv)])?;
+    let mut files = vec![("sweep.csv", csv)];
+    if let Some((k, n)) = shard {
+        let meta = ShardMeta {
+            shard: k,
+            shards: n,
+            cases_total: total,
+            cases: chosen.clone(),
+            preset: a.preset.clone(),
+            vary: a.vary.clone(),
+            set: a.sets.clone(),
+        };
+        files.push(("shard.json", serde_json::to_string_pretty(&meta)? + "\n"));
+    }
+    write_outputs(&dir, &files)?;
     let mut header = keys.clone();
     header.extend(
         [
@@ -165,4 +269,25 @@ pub fn sweep(a: &SweepArgs) -> anyhow::Result<()> {
     print!("{}", format_table(&header, &rows));
     println!("wrote {}", dir.join("sweep.csv").display());
     Ok(())
+}
+
+/// DIR/shard.json of a `--shard K/N` sweep: which cases of the whole
+/// product its sweep.csv holds (row r is case `cases[r]`), and the
+/// sweep's definition, which every shard of one sweep must share.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct ShardMeta {
+    /// K (1…N).
+    pub shard: usize,
+    /// N.
+    pub shards: usize,
+    /// Cases in the whole product.
+    pub cases_total: usize,
+    /// This shard's cases (0-based, in product order).
+    pub cases: Vec<usize>,
+    /// The preset as given on the command line.
+    pub preset: String,
+    /// The `--vary` arguments.
+    pub vary: Vec<String>,
+    /// The `--set` arguments.
+    pub set: Vec<String>,
 }
