@@ -11,6 +11,8 @@ mod run;
 mod sweep;
 mod table;
 
+pub use sweep::SUMMARY_COLUMNS as SWEEP_SUMMARY_COLUMNS;
+
 use clap::{Parser, Subcommand};
 use std::ffi::OsString;
 
