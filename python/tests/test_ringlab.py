@@ -148,3 +148,37 @@ def test_sweep_on_a_dask_cluster_with_two_workers():
     cols = [c for c in local.columns if c not in ("model.kind", "wall_time_s")]
     np.testing.assert_allclose(remote[cols].to_numpy(float), local[cols].to_numpy(float), rtol=1e-9)
     assert list(remote["model.kind"]) == list(local["model.kind"])
+
+
+def test_a_run_releases_the_gil_and_stops_on_ctrl_c():
+    import _thread
+    import threading
+    import time
+
+    # While a run solves, other Python threads run (the GIL is released).
+    ticks = []
+    done = threading.Event()
+
+    def tick():
+        while not done.is_set():
+            ticks.append(time.perf_counter())
+            time.sleep(0.005)
+
+    t = threading.Thread(target=tick)
+    t.start()
+    try:
+        ringlab.run(DISTORTED, model="flexible", set={"numerics.max_cycles": 2})
+    finally:
+        done.set()
+        t.join()
+    assert len(ticks) > 20, f"{len(ticks)} ticks during the run"
+
+    # Ctrl-C (a SIGINT delivered to the main thread) stops a long run.
+    timer = threading.Timer(0.3, _thread.interrupt_main)
+    timer.start()
+    t0 = time.perf_counter()
+    with pytest.raises(KeyboardInterrupt):
+        ringlab.run(DISTORTED, model="flexible", set={"numerics.max_cycles": 50, "numerics.periodicity_tol": 1e-12})
+    timer.cancel()
+    # Between slices of 50 steps: well within a second of the interrupt.
+    assert time.perf_counter() - t0 < 3.0
