@@ -75,9 +75,29 @@ pub enum RunMsg {
     /// A sweep finished.
     SweepDone,
     /// The job failed.
-    Failed(String),
+    Failed(JobError),
     /// The job was cancelled.
     Cancelled,
+}
+
+/// Why a job failed (its message is the one the status line shows).
+#[derive(Debug, thiserror::Error)]
+pub enum JobError {
+    /// The solver stopped: a bad case or a run that cannot go on.
+    #[error(transparent)]
+    Solve(#[from] SolveError),
+    /// The solver's thread could not be started.
+    #[error("cannot start the solver thread: {0}")]
+    Thread(String),
+    /// The solver's thread ended without its last message.
+    #[error("the solver thread stopped unexpectedly")]
+    ThreadLost,
+    /// A finished case left no result (a bug, reported rather than hidden).
+    #[error("the solver finished without a result")]
+    NoResult,
+    /// A case was finished that was not running (likewise).
+    #[error("no case was running")]
+    NoCase,
 }
 
 /// A job in progress (see the module docs).
@@ -177,7 +197,7 @@ impl JobDriver {
                         stepper.set_field_capture(capture);
                         self.current = Some(Case { stepper, value });
                     }
-                    Err(e) => return self.finish(out, RunMsg::Failed(e.to_string())),
+                    Err(e) => return self.finish(out, RunMsg::Failed(e.into())),
                 }
             }
             let Some(case) = self.current.as_mut() else {
@@ -193,7 +213,7 @@ impl JobDriver {
                 }
                 Ok(_) => {}
                 Err(SolveError::Cancelled) => return self.finish(out, RunMsg::Cancelled),
-                Err(e) => return self.finish(out, RunMsg::Failed(e.to_string())),
+                Err(e) => return self.finish(out, RunMsg::Failed(e.into())),
             }
             if slice.elapsed() >= budget {
                 break;
@@ -223,10 +243,10 @@ impl JobDriver {
     /// follows).
     fn case_finished(&mut self) -> (RunMsg, bool) {
         let Some(case) = self.current.take() else {
-            return (RunMsg::Failed("no case was running".into()), true);
+            return (RunMsg::Failed(JobError::NoCase), true);
         };
         let Some(result) = case.stepper.into_result() else {
-            let m = RunMsg::Failed("the solver finished without a result".into());
+            let m = RunMsg::Failed(JobError::NoResult);
             return (m, true);
         };
         if !self.sweep {

@@ -11,6 +11,8 @@
 //! [`CycleStepper`]: crate::model::CycleStepper
 
 #[cfg(not(target_arch = "wasm32"))]
+use super::job::JobError;
+#[cfg(not(target_arch = "wasm32"))]
 use super::job::SNAPSHOT_INTERVAL;
 use super::job::{JobDriver, JobKind, RunMsg};
 #[cfg(not(target_arch = "wasm32"))]
@@ -156,9 +158,7 @@ impl Backend {
             .spawn(move || run_on_thread(kind, &tx, &flag, ctx.as_ref()));
         if let Err(e) = spawned {
             let (tx2, rx2) = channel();
-            let _ = tx2.send(RunMsg::Failed(format!(
-                "cannot start the solver thread: {e}"
-            )));
+            let _ = tx2.send(RunMsg::Failed(JobError::Thread(e.to_string())));
             return Self { rx: rx2, cancel };
         }
         Self { rx, cancel }
@@ -189,9 +189,7 @@ impl Backend {
                 }
                 Err(TryRecvError::Empty) => return (out, false),
                 Err(TryRecvError::Disconnected) => {
-                    out.push(RunMsg::Failed(
-                        "the solver thread stopped unexpectedly".into(),
-                    ));
+                    out.push(RunMsg::Failed(JobError::ThreadLost));
                     return (out, true);
                 }
             }

@@ -1,6 +1,8 @@
 //! Typed errors of the cycle solver.
 
+use crate::physics::gas::GasError;
 use crate::physics::reynolds::FilmError;
+use crate::physics::ring::RingError;
 use thiserror::Error;
 
 /// A failure while stepping the engine cycle.
@@ -31,11 +33,11 @@ pub enum SolveError {
         unbalanced: Option<f64>,
     },
     /// The gas network failed.
-    #[error("gas network failed at crank angle {crank_deg:.2}°: {reason}")]
-    Gas { crank_deg: f64, reason: String },
-    /// The ring model could not be built.
+    #[error("gas network failed at crank angle {crank_deg:.2}°: {cause}")]
+    Gas { crank_deg: f64, cause: GasError },
+    /// The ring model could not be built or stepped.
     #[error("ring model: {0}")]
-    Ring(String),
+    Ring(#[from] RingError),
     /// The run was cancelled.
     #[error("cancelled")]
     Cancelled,

@@ -112,8 +112,7 @@ pub fn ring_model(p: &Params) -> Result<RingModel, SolveError> {
         density_kg_m3: p.ring.density_kg_m3,
         gap_angle_rad: (p.ring.closed_gap_m / r2).max(1e-6),
     };
-    RingModel::new(geom, Closure::Gapped, p.numerics.nodes_theta)
-        .map_err(|e| SolveError::Ring(e.to_string()))
+    RingModel::new(geom, Closure::Gapped, p.numerics.nodes_theta).map_err(SolveError::Ring)
 }
 
 /// The flexible ring's state between steps.
@@ -177,13 +176,11 @@ impl FlexibleRing {
     pub fn new(p: &Params, rigid: bool) -> Result<Self, SolveError> {
         let model = ring_model(p)?;
         let n_flex = RETAINED_FLEXIBLE_MODES;
-        let modes = model
-            .lowest_modes(n_flex)
-            .map_err(|e| SolveError::Ring(e.to_string()))?;
+        let modes = model.lowest_modes(n_flex).map_err(SolveError::Ring)?;
         let modal = ModalRing::new(&model, &modes, n_flex, p.ring.modal_damping_ratio)
             .and_then(|m| m.with_numerical_dissipation(NEWMARK_DISSIPATION))
             .map(|m| m.without_mean_radial_motion())
-            .map_err(|e| SolveError::Ring(e.to_string()))?;
+            .map_err(SolveError::Ring)?;
         let base = Conjunction::new(
             p.numerics.nodes_x,
             p.ring.face_width_m,
@@ -477,13 +474,13 @@ impl FlexibleRing {
         let mut h = self.history.predict().unwrap_or(START_CLEARANCE_M);
         self.modal
             .radial_displacement_into(&self.state, &mut self.u_old)
-            .map_err(|e| SolveError::Ring(e.to_string()))?;
+            .map_err(SolveError::Ring)?;
         self.modal
             .radial_velocity_into(&self.state, &mut self.udot_old)
-            .map_err(|e| SolveError::Ring(e.to_string()))?;
+            .map_err(SolveError::Ring)?;
         self.modal
             .radial_acceleration_into(&self.state, &mut self.uddot_old)
-            .map_err(|e| SolveError::Ring(e.to_string()))?;
+            .map_err(SolveError::Ring)?;
         // Predict the deflection from the ring's velocity (first-order
         // extrapolation): fewer coupling iterations than starting from u_old.
         let n = self.u.len();
@@ -674,10 +671,10 @@ impl FlexibleRing {
                         &mut self.ws,
                         &mut self.next,
                     )
-                    .map_err(|e| SolveError::Ring(e.to_string()))?;
+                    .map_err(SolveError::Ring)?;
                 self.modal
                     .radial_displacement_into(&self.next, &mut self.u_new)
-                    .map_err(|e| SolveError::Ring(e.to_string()))?;
+                    .map_err(SolveError::Ring)?;
             }
             // Convergence of the deflection Δ = −(u − ū): the mean ū is
             // carried by h_m and does not reach the film.

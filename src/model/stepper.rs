@@ -216,9 +216,9 @@ impl CycleStepper {
             }
         };
         let gas = if params.model == ModelKind::Blowby {
-            let gas_err = |e: crate::physics::gas::GasError| SolveError::Gas {
+            let gas_err = |cause: crate::physics::gas::GasError| SolveError::Gas {
                 crank_deg: -360.0,
-                reason: e.to_string(),
+                cause,
             };
             let net = GasNetwork::new(params.gas).map_err(gas_err)?;
             let state = net
@@ -377,10 +377,7 @@ impl CycleStepper {
             p_back_pa: ctx.p_chamber_pa,
         };
         if let Some(g) = &mut self.gas {
-            let gas_err = |e: GasError| SolveError::Gas {
-                crank_deg,
-                reason: e.to_string(),
-            };
+            let gas_err = |cause: GasError| SolveError::Gas { crank_deg, cause };
             let (seat, axial) = g.seat(ctx.piston_acceleration_m_s2);
             let face = g.face(&self.ring, self.total_steps > 0).map_err(gas_err)?;
             let out = g
