@@ -1,7 +1,7 @@
-//! The README's Validation section cannot drift from the code (issue 7):
+//! The headline section of docs/validation.md cannot drift from the code:
 //! the headline table (docs/model.md §11, the seed's reported results against
 //! ringlab's) is regenerated from the shipped presets with all three models
-//! and compared with the copy between the README's markers and with
+//! and compared with the copy between that file's markers and with
 //! `assets/validation/headline.md`. Numbers must agree to within one unit
 //! in their last printed digit (four significant figures): a value sitting
 //! on a rounding boundary may round either way, anything more is a change.
@@ -13,7 +13,7 @@ use ringlab::validation::seed_figures::seed_figures;
 use std::path::Path;
 
 const REGENERATE: &str =
-    "cargo run --release -- figures --reproduce-seed --out assets/validation --scale 1.5 --readme README.md";
+    "cargo run --release -- figures --reproduce-seed --out assets/validation --scale 1.5 --readme docs/validation.md";
 
 #[test]
 fn headline_table_and_figures_match_the_committed_ones() {
@@ -22,10 +22,12 @@ fn headline_table_and_figures_match_the_committed_ones() {
     let table = headline_markdown(&campaign);
     println!("{table}");
 
-    let readme = std::fs::read_to_string(root.join("README.md")).expect("README.md");
-    let block = readme_block(&readme).expect("README.md has the headline-table markers");
+    let doc = std::fs::read_to_string(root.join("docs/validation.md")).expect("docs/validation.md");
+    let block = readme_block(&doc).expect("docs/validation.md has the headline-table markers");
     if let Err(e) = compare_tables(block, &table) {
-        panic!("README.md's headline table is stale ({e}); regenerate with\n  {REGENERATE}");
+        panic!(
+            "docs/validation.md's headline table is stale ({e}); regenerate with\n  {REGENERATE}"
+        );
     }
     let committed = std::fs::read_to_string(root.join("assets/validation/headline.md"))
         .expect("assets/validation/headline.md");

@@ -25,7 +25,7 @@ pub struct FiguresArgs {
     #[arg(long, default_value = "presets", requires = "reproduce_seed")]
     pub presets: PathBuf,
     /// With --reproduce-seed: also rewrite the headline table between the
-    /// markers in this README (e.g. --readme README.md).
+    /// markers in this Markdown file (e.g. --readme docs/validation.md).
     #[arg(long, requires = "reproduce_seed")]
     pub readme: Option<PathBuf>,
     /// Output directory.

@@ -3,7 +3,7 @@
 //! seed's claims ([`headline`]) and the counterparts of the seed's Figs. 3,
 //! 4 and 6–9 ([`seed_figures`]). `ringlab figures --reproduce-seed` drives
 //! it; `tests/validation_headline.rs` checks the committed table against a
-//! fresh run so the README cannot drift from the code.
+//! fresh run so the published table cannot drift from the code.
 
 pub mod campaign;
 pub mod headline;
