@@ -6,6 +6,27 @@
 
 use super::presets::PresetEntry;
 use super::state::ExplorerApp;
+#[cfg(not(target_arch = "wasm32"))]
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Whether the desktop's native file dialogs may open (on by default). A
+/// headless driver of the explorer (the monkey test) turns them off: a
+/// dialog would wait for a person; with them off the buttons say so in the
+/// status line instead.
+#[cfg(not(target_arch = "wasm32"))]
+static DIALOGS: AtomicBool = AtomicBool::new(true);
+
+/// Turns the native file dialogs on or off (see [`DIALOGS`]).
+#[cfg(not(target_arch = "wasm32"))]
+pub fn set_dialogs_enabled(on: bool) {
+    DIALOGS.store(on, Ordering::Relaxed);
+}
+
+/// Whether the native file dialogs may open.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn dialogs_enabled() -> bool {
+    DIALOGS.load(Ordering::Relaxed)
+}
 
 impl ExplorerApp {
     /// Opens a preset or a pressure trace the user gave by name
@@ -38,6 +59,9 @@ impl ExplorerApp {
 impl ExplorerApp {
     /// `Load…`: a native dialog, then the file.
     pub(super) fn open_preset_dialog(&mut self) {
+        if !dialogs_enabled() {
+            return self.say("file dialogs are off", true);
+        }
         if let Some(p) = rfd::FileDialog::new()
             .add_filter("preset", &["toml"])
             .pick_file()
@@ -48,6 +72,9 @@ impl ExplorerApp {
 
     /// `Import pressure CSV…`: a native dialog, then the file.
     pub(super) fn import_pressure_dialog(&mut self) {
+        if !dialogs_enabled() {
+            return self.say("file dialogs are off", true);
+        }
         if let Some(p) = rfd::FileDialog::new()
             .add_filter("CSV", &["csv"])
             .pick_file()
@@ -61,6 +88,9 @@ impl ExplorerApp {
 
     /// `Save…`: the current parameters as a preset file.
     pub(super) fn save_preset_dialog(&mut self) {
+        if !dialogs_enabled() {
+            return self.say("file dialogs are off", true);
+        }
         let Some(path) = rfd::FileDialog::new()
             .add_filter("preset", &["toml"])
             .set_file_name("preset.toml")
