@@ -211,7 +211,7 @@ impl ExportState {
                 .button("Choose…")
                 .on_hover_text("pick the output directory")
                 .clicked()
-                && super::files::dialogs_enabled()
+                && super::dialogs::dialogs_enabled()
             {
                 if let Some(d) = rfd::FileDialog::new()
                     .set_directory(&self.dir)

@@ -4,29 +4,10 @@
 //! browser's file picker and downloads ([`super::web`]), the picked and
 //! dropped files arriving a frame or more later.
 
+#[cfg(not(target_arch = "wasm32"))]
+use super::dialogs::dialogs_enabled;
 use super::presets::PresetEntry;
 use super::state::ExplorerApp;
-#[cfg(not(target_arch = "wasm32"))]
-use std::sync::atomic::{AtomicBool, Ordering};
-
-/// Whether the desktop's native file dialogs may open (on by default). A
-/// headless driver of the explorer (the monkey test) turns them off: a
-/// dialog would wait for a person; with them off the buttons say so in the
-/// status line instead.
-#[cfg(not(target_arch = "wasm32"))]
-static DIALOGS: AtomicBool = AtomicBool::new(true);
-
-/// Turns the native file dialogs on or off (see [`DIALOGS`]).
-#[cfg(not(target_arch = "wasm32"))]
-pub fn set_dialogs_enabled(on: bool) {
-    DIALOGS.store(on, Ordering::Relaxed);
-}
-
-/// Whether the native file dialogs may open.
-#[cfg(not(target_arch = "wasm32"))]
-pub fn dialogs_enabled() -> bool {
-    DIALOGS.load(Ordering::Relaxed)
-}
 
 impl ExplorerApp {
     /// Opens a preset or a pressure trace the user gave by name

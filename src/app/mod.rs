@@ -17,6 +17,8 @@ pub mod colormap;
 pub mod compare;
 pub mod conform_plot;
 pub mod cycle_plots;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod dialogs;
 pub mod export;
 pub mod fields;
 pub mod files;
