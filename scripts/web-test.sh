@@ -31,15 +31,9 @@ if [ ! -f tests/web/node_modules/playwright-core/package.json ]; then
     (cd tests/web && npm ci --no-audit --no-fund) || die "npm ci in tests/web failed"
 fi
 
-port="$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')"
-step "serving dist/web on 127.0.0.1:$port"
-python3 -m http.server --bind 127.0.0.1 --directory dist/web "$port" >dist/web-server.log 2>&1 &
-server=$!
-trap 'kill "$server" 2>/dev/null || true' EXIT
-for _ in $(seq 50); do
-    python3 -c "import urllib.request; urllib.request.urlopen('http://127.0.0.1:$port/index.html', timeout=1)" 2>/dev/null && break
-    sleep 0.2
-done
+step "serving dist/web on 127.0.0.1"
+. scripts/serve-web.sh
+echo "web-test: serving on port $port"
 
 step "running tests/web/smoke.mjs"
 t=$SECONDS

@@ -51,6 +51,16 @@ const KEYS: [Key; 12] = [
 
 const TEXTS: [&str; 8] = ["0", "4000", "-1", "1e9", "abc", "0.5", "", "nan"];
 
+/// The primary button pressed or released at `pos`.
+fn primary(h: &egui_kittest::Harness<'_, ringlab::app::ExplorerApp>, pos: Pos2, pressed: bool) {
+    h.event(Event::PointerButton {
+        pos,
+        button: PointerButton::Primary,
+        pressed,
+        modifiers: Modifiers::NONE,
+    });
+}
+
 fn check(h: &egui_kittest::Harness<'_, ringlab::app::ExplorerApp>, step: usize) {
     let app = h.state();
     assert!(
@@ -114,36 +124,16 @@ fn thousands_of_random_events_leave_a_consistent_app() {
         match rng.below(10) {
             0..=3 => {
                 h.event(Event::PointerMoved(p));
-                h.event(Event::PointerButton {
-                    pos: p,
-                    button: PointerButton::Primary,
-                    pressed: true,
-                    modifiers: Modifiers::NONE,
-                });
-                h.event(Event::PointerButton {
-                    pos: p,
-                    button: PointerButton::Primary,
-                    pressed: false,
-                    modifiers: Modifiers::NONE,
-                });
+                primary(&h, p, true);
+                primary(&h, p, false);
             }
             4 => {
                 let q = p + Vec2::new(rng.unit() * 200.0 - 100.0, rng.unit() * 200.0 - 100.0);
                 h.event(Event::PointerMoved(p));
-                h.event(Event::PointerButton {
-                    pos: p,
-                    button: PointerButton::Primary,
-                    pressed: true,
-                    modifiers: Modifiers::NONE,
-                });
+                primary(&h, p, true);
                 h.step();
                 h.event(Event::PointerMoved(q));
-                h.event(Event::PointerButton {
-                    pos: q,
-                    button: PointerButton::Primary,
-                    pressed: false,
-                    modifiers: Modifiers::NONE,
-                });
+                primary(&h, q, false);
             }
             5 => {
                 h.event(Event::PointerMoved(p));

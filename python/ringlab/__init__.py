@@ -243,12 +243,15 @@ def sweep(
     cases = _cases(vary)
     p = _preset_args(preset)
     fixed = _sets(set)
-    # Every case is checked before any runs (as the command line does).
-    for case in cases:
-        _ringlab.preset_json(p[0], fixed + [f"{k}={v}" for k, v in case], is_text=p[1], base_dir=p[2])
+    case_sets = [fixed + [f"{k}={v}" for k, v in c] for c in cases]
     if client is None:
-        summaries = [json.loads(s) for s in _ringlab.run_many(p[0], [fixed + [f"{k}={v}" for k, v in c] for c in cases], is_text=p[1], base_dir=p[2])]
+        # run_many checks every case before it runs any.
+        summaries = [json.loads(s) for s in _ringlab.run_many(p[0], case_sets, is_text=p[1], base_dir=p[2])]
     else:
+        # Every case is checked here before any is sent (as the command
+        # line does): a bad value fails at once, not on a worker.
+        for sets in case_sets:
+            _ringlab.preset_json(p[0], sets, is_text=p[1], base_dir=p[2])
         futures = client.map(_run_case, [p] * len(cases), [fixed] * len(cases), cases, pure=False)
         summaries = client.gather(futures)
     columns = _ringlab.sweep_columns()

@@ -153,19 +153,8 @@ fn run_many(
             .zip(cases.par_iter())
             .map(|(p, sets)| {
                 let t0 = std::time::Instant::now();
-                let mut stepper = CycleStepper::new(p).map_err(|e| e.to_string())?;
-                loop {
-                    if stepper
-                        .step()
-                        .map_err(|e| format!("case {}: {e}", sets.join(" ")))?
-                        == StepStatus::Finished
-                    {
-                        break;
-                    }
-                }
-                let mut r = stepper
-                    .into_result()
-                    .ok_or_else(|| "the solver finished without a result".to_string())?;
+                let mut r = ringlab::model::solve(p)
+                    .map_err(|e| format!("case {}: {e}", sets.join(" ")))?;
                 r.summary.wall_time_s = t0.elapsed().as_secs_f64();
                 Ok(summary_json(&r.summary))
             })

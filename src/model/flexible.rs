@@ -887,6 +887,7 @@ const MIN_PARALLEL_SOLVES: usize = 4;
 /// cost. (Equal numbers of stations would not do: a ring symmetric about
 /// the gap has all its representatives in the first half, so one thread
 /// did all the solves and two threads ran slower than one.)
+#[cfg_attr(target_arch = "wasm32", allow(unused_variables))]
 fn solve_stations(
     stations: &mut [Conjunction],
     states: &[StationState],
@@ -928,7 +929,6 @@ fn solve_stations(
         copy_shared(rep, out);
         return Ok(());
     }
-    let _ = &cost_s;
     for (j, (c, o)) in stations.iter_mut().zip(out.iter_mut()).enumerate() {
         if rep[j] == j {
             *o = c.loads(&states[j])?;

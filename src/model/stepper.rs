@@ -456,7 +456,7 @@ impl CycleStepper {
     /// the transient window left). The films' warm starts are left out:
     /// they change only the solver's path, not its answer.
     fn cycle_state(&self) -> Vec<(Vec<f64>, f64)> {
-        let dt_s = self.params.numerics.crank_step_deg / 360.0 * self.kin.revolution_time_s();
+        let dt_s = self.dt_s;
         let mut groups = match &self.ring {
             RingState::Rigid(r) => vec![(r.history().values(), 0.0)],
             RingState::Flexible(r) => r.periodic_state(dt_s),
@@ -514,14 +514,13 @@ impl CycleStepper {
         let tol = self.params.numerics.periodicity_tol;
         let periodic = residual < tol;
         // The alternation test below keeps to the h_m curves.
-        let residual_curves = curve_residual;
         // Told apart from an alternation that is still dying away (which
         // would shrink the residual against the last cycle by q² every two
         // cycles): that residual must have held within 5 % over two cycles.
         let steady = self.residual_two_back.is_finite()
-            && (residual_curves - self.residual_two_back).abs() < 0.05 * residual_curves;
+            && (curve_residual - self.residual_two_back).abs() < 0.05 * curve_residual;
         let alternating = two_cycle_residual < tol && steady;
-        self.residual_two_back = std::mem::replace(&mut self.residual_last, residual_curves);
+        self.residual_two_back = std::mem::replace(&mut self.residual_last, curve_residual);
         let cycle = self.cycle;
         let last = periodic || alternating || cycle >= self.params.numerics.max_cycles;
         {
