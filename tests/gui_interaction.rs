@@ -379,3 +379,34 @@ fn plots_hide_what_a_model_does_not_compute() {
         .map(|s| s.title.as_str());
     assert_eq!(p, Some("Gas pressures"));
 }
+
+/// The panel is built from the key registry: every key has its field,
+/// under its label, once all sections are open (the registry itself is
+/// checked against the schema and the validation in key_registry.rs).
+#[test]
+fn every_registry_key_has_a_field_in_the_panel() {
+    use ringlab::preset::keys;
+    let mut h = window(coarse_app());
+    h.run_steps(2);
+    // One section open at a time (the panel scrolls; fields out of view
+    // are not in the tree).
+    for title in ["Engine", "Ring", "Model"] {
+        h.get_by_label(title).click();
+        h.run_steps(2);
+    }
+    let mut missing = Vec::new();
+    for (section, title) in keys::SECTIONS {
+        h.get_by_label(title).click();
+        h.run_steps(2);
+        missing.extend(
+            keys::KEYS
+                .iter()
+                .filter(|k| k.section == *section)
+                .filter(|k| h.query_all_by_label(k.label).count() == 0)
+                .map(|k| format!("{} ({})", k.path(), k.label)),
+        );
+        h.get_by_label(title).click();
+        h.run_steps(2);
+    }
+    assert!(missing.is_empty(), "no field for {missing:?}");
+}

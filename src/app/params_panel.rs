@@ -16,324 +16,55 @@ use std::path::PathBuf;
 /// Width of the field labels (points).
 const LABEL_WIDTH: f32 = 150.0;
 
-/// Section titles, in display order.
-pub const SECTIONS: &[(&str, &str)] = &[
-    ("engine", "Engine"),
-    ("ring", "Ring"),
-    ("liner", "Liner"),
-    ("lubricant", "Lubricant"),
-    ("temperature", "Temperatures"),
-    ("surface", "Surfaces"),
-    ("pressure", "Chamber pressure"),
-    ("numerics", "Numerics"),
-    ("model", "Model"),
-    ("gas", "Gas network (blow-by)"),
-];
+pub use crate::preset::keys::SECTIONS;
+use crate::preset::keys::{self, Key, Start};
 
-/// Optional keys (absent unless set): key and the value they start from.
-pub const OPTIONAL_KEYS: &[(&str, OptionalDefault)] = &[
-    ("ring.elastic_pressure_mpa", OptionalDefault::Float(0.2)),
-    ("ring.tangential_tension_n", OptionalDefault::Float(10.0)),
-    ("ring.profile_csv", OptionalDefault::Text("profile.csv")),
-    ("pressure.file", OptionalDefault::Text("pressure.csv")),
-    (
-        "liner.distortion_map_csv",
-        OptionalDefault::Text("distortion.csv"),
-    ),
-    ("pressure.wiebe_heat_input_j", OptionalDefault::Float(500.0)),
-];
-
-/// The starting value of an optional key.
-#[derive(Debug, Clone, Copy)]
-pub enum OptionalDefault {
-    /// A number.
-    Float(f64),
-    /// A string.
-    Text(&'static str),
+/// The registry entry of `section.key`.
+pub fn key_spec(key: &str) -> Option<&'static Key> {
+    keys::find(key)
 }
 
 /// Allowed values of the string keys that are choices.
 pub fn choices(key: &str) -> Option<&'static [&'static str]> {
-    Some(match key {
-        "model.kind" => &["rigid", "flexible", "blowby"],
-        "pressure.kind" => &["motored", "wiebe", "csv"],
-        "surface.gt_functions" => &["polynomial", "exact"],
-        "lubricant.cavitation_model" => &["swift_stieber"],
-        _ => return None,
-    })
+    key_spec(key).and_then(Key::choices)
 }
 
-/// (display name, unit) of a key from its suffix.
-pub fn name_and_unit(field: &str) -> (String, &'static str) {
-    const SUFFIXES: &[(&str, &str)] = &[
-        ("_kg_m3", "kg/m³"),
-        ("_1_pa", "1/Pa"),
-        ("_1_k", "1/K"),
-        ("_mpas", "mPa·s"),
-        ("_rpm", "rpm"),
-        ("_gpa", "GPa"),
-        ("_mpa", "MPa"),
-        ("_bar", "bar"),
-        ("_deg", "°"),
-        ("_mm", "mm"),
-        ("_um", "µm"),
-        ("_c", "°C"),
-        ("_j", "J"),
-        ("_n", "N"),
-        ("_pa", "Pa"),
-        ("_k", "K"),
-    ];
-    for (suf, unit) in SUFFIXES {
-        if let Some(stem) = field.strip_suffix(suf) {
-            return (stem.replace('_', " "), unit);
-        }
-    }
-    (field.replace('_', " "), "–")
+/// Whether `section.key` is optional (absent unless set).
+pub fn is_optional(key: &str) -> bool {
+    key_spec(key).is_some_and(|k| k.optional.is_some())
 }
 
-/// A short label and a tooltip for each key (the schema's meaning).
-pub fn doc(key: &str) -> (&'static str, &'static str) {
-    match key {
-        "engine.bore_mm" => ("Bore", "Cylinder bore diameter B."),
-        "engine.stroke_mm" => ("Stroke", "Piston stroke (twice the crank radius)."),
-        "engine.conrod_mm" => ("Con-rod length", "Connecting-rod length, centre to centre."),
-        "engine.speed_rpm" => ("Speed", "Crankshaft speed."),
-        "engine.compression_ratio" => ("Compression ratio", "Geometric compression ratio (−)."),
-        "ring.face_width_mm" => ("Face width b", "Axial height of the ring face."),
-        "ring.radial_thickness_mm" => ("Radial thickness d", "Radial wall thickness of the ring."),
-        "ring.free_gap_mm" => (
-            "Free end gap",
-            "End gap of the uninstalled ring; with the closed gap it sets the elastic pressure.",
+/// (label, unit, tooltip) of a key from the registry; a key the registry
+/// does not know (none should exist: a test enumerates them) shows its
+/// name.
+pub fn doc(key: &str) -> (String, &'static str, String) {
+    match key_spec(key) {
+        Some(k) => (
+            k.label.to_string(),
+            if k.unit.is_empty() { "–" } else { k.unit },
+            format!("{}\nallowed: {}", k.tooltip, k.allowed()),
         ),
-        "ring.closed_gap_mm" => (
-            "Closed end gap",
-            "End gap of the ring installed in the bore.",
+        None => (
+            key.rsplit('.').next().unwrap_or(key).replace('_', " "),
+            "–",
+            String::new(),
         ),
-        "ring.crown_height_um" => (
-            "Crown height",
-            "Barrel crown of the face profile over half the face width.",
-        ),
-        "ring.profile_offset_mm" => (
-            "Profile offset",
-            "Axial offset of the crown from the face centre.",
-        ),
-        "ring.profile_csv" => (
-            "Measured profile CSV",
-            "Optional measured face profile (columns x_mm, h_um), relative to the preset.",
-        ),
-        "ring.youngs_modulus_gpa" => ("Ring Young's modulus", "Elastic modulus E2 of the ring."),
-        "ring.poisson" => (
-            "Ring Poisson's ratio",
-            "Poisson's ratio ν2 of the ring (−).",
-        ),
-        "ring.density_kg_m3" => ("Ring density", "Density ρ2 of the ring material."),
-        "ring.modal_damping_ratio" => (
-            "Modal damping",
-            "Damping ratio of the flexible ring modes (−).",
-        ),
-        "ring.elastic_pressure_mpa" => (
-            "Elastic pressure",
-            "Optional: the ring's elastic (tension) pressure p_e, instead of from the gaps.",
-        ),
-        "ring.tangential_tension_n" => (
-            "Tangential tension",
-            "Optional: tangential tension F_t; p_e = 2 F_t / (B b).",
-        ),
-        "ring.pressure_orders" => (
-            "Pressure orders n",
-            "Fourier orders (2…12) of the installed contact pressure p_e(θ) = p̄_e (1 + Σ a_n cos nθ), θ from the gap; empty: uniform pressure. Only the flexible ring resolves it.",
-        ),
-        "ring.pressure_amplitudes" => (
-            "Pressure amplitudes a_n",
-            "Relative amplitudes a_n (fractions of the mean p̄_e), one per order; 1 + Σ a_n cos nθ must stay ≥ 0.05.",
-        ),
-        "liner.out_of_round_orders" => (
-            "Distortion orders n",
-            "Fourier orders (2…12) of the bore radius deviation Σ a_n cos(n(θ − φ_n)), θ from the ring gap. Order 1 (a shift of the bore axis) is followed by the floating ring; order 0 is the thermal growth.",
-        ),
-        "liner.out_of_round_amplitudes_um" => (
-            "Distortion amplitudes",
-            "Radius amplitudes a_n: one per order (constant along the stroke), or one row per order over the axial stations, e.g. [18, 9], [12, 6], [5, 2].",
-        ),
-        "liner.out_of_round_phases_deg" => (
-            "Distortion phases",
-            "Phases φ_n: none (all zero), one per order, or one row per order over the axial stations.",
-        ),
-        "liner.out_of_round_z_mm" => (
-            "Distortion stations z",
-            "Axial stations (ring travel below its TDC position) of tabulated amplitudes, phases and growth; linear between them, constant beyond. Empty: constant along the stroke.",
-        ),
-        "liner.thermal_growth_um" => (
-            "Thermal growth",
-            "Radial growth of the bore (order 0): none, one value or one per axial station. It opens the ring and lowers its elastic pressure by 2 E I g₀/(3 b R⁴).",
-        ),
-        "liner.distortion_map_csv" => (
-            "Distortion map CSV",
-            "Optional measured map (columns theta_deg, z_mm, dr_um on a full grid), relative to the preset; its mean at each z is the thermal growth, its first harmonic is dropped.",
-        ),
-        "gas.top_land_height_mm" => ("Top land height", "Axial height of the top land crevice V1 above the ring."),
-        "gas.top_land_clearance_mm" => ("Top land clearance", "Radial clearance between the piston's top land and the liner."),
-        "gas.side_clearance_um" => ("Ring side clearance", "Axial clearance of the ring in its groove: the open flank's channel height."),
-        "gas.flank_residual_um" => ("Flank residual height", "Channel height left on the flank the ring sits on (roughness)."),
-        "gas.groove_back_clearance_mm" => ("Groove back clearance", "Radial clearance behind the ring in its groove (volume V2)."),
-        "gas.second_land_height_mm" => ("Second land height", "Axial height of the second land V3 between the top and second rings."),
-        "gas.second_land_clearance_mm" => ("Second land clearance", "Radial clearance between the second land and the liner."),
-        "gas.ring_gap_depth_mm" => ("Ring gap depth", "Radial depth of the top ring's end-gap orifice (its area is the closed gap × this)."),
-        "gas.second_ring_gap_mm" => ("Second ring gap", "Closed end gap of the second ring (orifice to the crankcase)."),
-        "gas.second_ring_gap_depth_mm" => ("Second ring gap depth", "Radial depth of the second ring's end-gap orifice."),
-        "gas.top_land_temp_c" => ("Top land gas temperature", "Gas temperature in V1 (isothermal)."),
-        "gas.groove_temp_c" => ("Groove gas temperature", "Gas temperature behind the ring, V2."),
-        "gas.second_land_temp_c" => ("Second land gas temperature", "Gas temperature in V3."),
-        "gas.crankcase_temp_c" => ("Crankcase gas temperature", "Gas temperature of the crankcase reservoir."),
-        "gas.gamma" => ("Heat capacity ratio γ", "Isentropic exponent of the gas in the orifice flows (−)."),
-        "gas.gas_constant_j_kg_k" => ("Gas constant R", "Specific gas constant of the blow-by gas."),
-        "liner.youngs_modulus_gpa" => ("Liner Young's modulus", "Elastic modulus E1 of the liner."),
-        "liner.poisson" => (
-            "Liner Poisson's ratio",
-            "Poisson's ratio ν1 of the liner (−).",
-        ),
-        "lubricant.viscosity_mpas" => (
-            "Viscosity η0",
-            "Dynamic viscosity at the reference temperature and atmospheric pressure.",
-        ),
-        "lubricant.density_kg_m3" => ("Density ρ0", "Lubricant density at the reference state."),
-        "lubricant.reference_temp_c" => (
-            "Reference temperature",
-            "Temperature at which η0 and ρ0 are given.",
-        ),
-        "lubricant.pressure_viscosity_1_pa" => (
-            "Pressure–viscosity α0",
-            "Barus/Houpert pressure–viscosity coefficient.",
-        ),
-        "lubricant.temperature_viscosity_1_k" => (
-            "Temperature–viscosity β0",
-            "Viscosity–temperature coefficient.",
-        ),
-        "lubricant.thermal_expansion_1_k" => (
-            "Thermal expansion γ",
-            "Volumetric thermal expansion of the lubricant.",
-        ),
-        "lubricant.cavitation_pressure_bar" => (
-            "Cavitation pressure",
-            "Absolute pressure at which the film cavitates.",
-        ),
-        "lubricant.piezo_viscous" => (
-            "Piezo-viscous film",
-            "Compressible, pressure-dependent viscosity; off: isoviscous, incompressible.",
-        ),
-        "lubricant.cavitation_model" => (
-            "Cavitation model",
-            "Swift–Stieber (Reynolds) exit condition.",
-        ),
-        "temperature.liner_tdc_c" => (
-            "Liner at TDC",
-            "Liner (film) temperature at top dead centre; linear along the stroke.",
-        ),
-        "temperature.liner_bdc_c" => (
-            "Liner at BDC",
-            "Liner (film) temperature at bottom dead centre.",
-        ),
-        "surface.sigma_um" => (
-            "Roughness σ",
-            "Composite RMS roughness of ring and liner; λ = h/σ.",
-        ),
-        "surface.xi_kappa_sigma" => (
-            "Roughness ξκσ",
-            "Asperity density × radius × σ (Greenwood–Tripp, −).",
-        ),
-        "surface.sigma_over_kappa" => ("Slope σ/κ", "Roughness over asperity radius (−)."),
-        "surface.eyring_stress_mpa" => (
-            "Eyring stress τ0",
-            "Limiting shear stress of the lubricant.",
-        ),
-        "surface.asperity_shear" => (
-            "Asperity shear ζ",
-            "Pressure coefficient of boundary shear strength (−).",
-        ),
-        "surface.gt_functions" => (
-            "Greenwood–Tripp F",
-            "Polynomial fits (seed eqs. 9, 14) or the exact integrals.",
-        ),
-        "pressure.kind" => (
-            "Trace",
-            "Motored (polytropic), fired (Wiebe heat release) or a CSV file.",
-        ),
-        "pressure.intake_pressure_bar" => ("Intake pressure", "Absolute pressure during intake."),
-        "pressure.exhaust_pressure_bar" => {
-            ("Exhaust pressure", "Absolute pressure during exhaust.")
-        }
-        "pressure.crankcase_pressure_bar" => {
-            ("Crankcase pressure", "Absolute pressure below the ring.")
-        }
-        "pressure.polytropic_exponent" => {
-            ("Polytropic n", "Motored: exponent of p V^n = const (−).")
-        }
-        "pressure.file" => (
-            "Trace CSV",
-            "Columns crank_deg, pressure_<unit>; relative to the preset.",
-        ),
-        "pressure.wiebe_start_deg" => (
-            "Combustion start",
-            "Wiebe: start of heat release (crank angle).",
-        ),
-        "pressure.wiebe_duration_deg" => {
-            ("Combustion duration", "Wiebe: duration of heat release.")
-        }
-        "pressure.wiebe_shape" => ("Wiebe shape m", "Wiebe shape factor (−)."),
-        "pressure.wiebe_efficiency" => ("Wiebe efficiency a", "Wiebe efficiency parameter (−)."),
-        "pressure.wiebe_gamma" => ("Charge γ", "Ratio of specific heats of the charge (−)."),
-        "pressure.wiebe_peak_bar" => (
-            "Peak pressure",
-            "Wiebe: target peak pressure (unless heat input is set).",
-        ),
-        "pressure.wiebe_heat_input_j" => (
-            "Heat input",
-            "Wiebe: heat released per cycle, instead of a peak.",
-        ),
-        "numerics.crank_step_deg" => (
-            "Crank step",
-            "Crank-angle step; 720 must be a multiple of it.",
-        ),
-        "numerics.nodes_x" => ("Face nodes", "Grid nodes across the ring face (−)."),
-        "numerics.nodes_theta" => (
-            "Ring stations",
-            "Circumferential stations/elements of the flexible ring (−).",
-        ),
-        "numerics.max_cycles" => (
-            "Max cycles",
-            "Largest number of engine cycles before giving up on periodicity.",
-        ),
-        "numerics.periodicity_tol" => (
-            "Periodicity tolerance",
-            "Relative change of h_m between cycles that counts as periodic.",
-        ),
-        "numerics.balance_tol" => (
-            "Balance tolerance",
-            "Force-balance tolerance, relative to the applied load.",
-        ),
-        "model.kind" => (
-            "Ring model",
-            "(i) rigid ring, (ii) flexible ring, (iii) flexible ring with gas blow-by.",
-        ),
-        _ => ("", "A preset key (see the preset file's comments)."),
     }
 }
 
-/// The schema's key order: sections, then keys as the schema declares them.
+/// The panel's key order: the registry's, section by section.
 fn schema_order() -> Vec<(String, Vec<String>)> {
-    let text = toml::to_string(&PresetFile::default()).unwrap_or_default();
-    let mut out: Vec<(String, Vec<String>)> = Vec::new();
-    for line in text.lines() {
-        let l = line.trim();
-        if let Some(s) = l.strip_prefix('[').and_then(|s| s.strip_suffix(']')) {
-            out.push((s.to_string(), Vec::new()));
-        } else if let Some((k, _)) = l.split_once('=') {
-            if let Some(last) = out.last_mut() {
-                last.1.push(k.trim().to_string());
-            }
-        }
-    }
-    out
+    SECTIONS
+        .iter()
+        .map(|(s, _)| {
+            let names = keys::KEYS
+                .iter()
+                .filter(|k| k.section == *s)
+                .map(|k| k.name.to_string())
+                .collect();
+            (s.to_string(), names)
+        })
+        .collect()
 }
 
 /// Formats a number for its text field (no binary noise, exponent when tiny).
@@ -394,7 +125,8 @@ fn parse_like(like: &toml::Value, text: &str) -> Result<toml::Value, String> {
     }
 }
 
-/// Which key a validation error names, and the short text to show there.
+/// Which key a validation error names (carried by the error), and the
+/// short text to show there.
 pub fn error_key(e: &PresetError) -> (Option<String>, String) {
     match e {
         PresetError::OutOfRange {
@@ -406,22 +138,10 @@ pub fn error_key(e: &PresetError) -> (Option<String>, String) {
             Some(key.clone()),
             format!("{value} is out of range: allowed {allowed}"),
         ),
-        PresetError::Io { path, reason } => {
-            let key = path
-                .split("(named by ")
-                .nth(1)
-                .map(|s| s.trim_end_matches(')').to_string());
-            (key, format!("cannot read {path}: {reason}"))
+        PresetError::Io { path, reason, key } => {
+            (key.clone(), format!("cannot read {path}: {reason}"))
         }
-        PresetError::DataFile { .. } => {
-            let s = e.to_string();
-            let key = if s.contains("crank_deg") || s.contains("pressure") {
-                Some("pressure.file".to_string())
-            } else {
-                Some("ring.profile_csv".to_string())
-            };
-            (key, s)
-        }
+        PresetError::DataFile { key, .. } => (key.clone(), e.to_string()),
         other => (None, other.to_string()),
     }
 }
@@ -716,11 +436,12 @@ impl ParamEditor {
                     all_keys.push(k.clone());
                 }
             }
-            for (ok, _) in OPTIONAL_KEYS {
-                if let Some(k) = ok.strip_prefix(&format!("{section}.")) {
-                    if !all_keys.iter().any(|a| a == k) {
-                        all_keys.push(k.to_string());
-                    }
+            for k in keys::KEYS
+                .iter()
+                .filter(|k| k.section == *section && k.optional.is_some())
+            {
+                if !all_keys.iter().any(|a| a == k.name) {
+                    all_keys.push(k.name.to_string());
                 }
             }
             let has_error = all_keys.iter().any(|k| {
@@ -758,17 +479,12 @@ impl ParamEditor {
         value: Option<toml::Value>,
         msg: Option<String>,
     ) {
-        let (auto_name, unit) = name_and_unit(field);
-        let (label, tip) = doc(key);
-        let label = if label.is_empty() {
-            auto_name
-        } else {
-            label.to_string()
-        };
+        let _ = field;
+        let (label, unit, tip) = doc(key);
         let tip = format!("{tip}\nkey: {key}");
         let bad = msg.is_some();
         let red = Color32::from_rgb(200, 40, 40);
-        let optional = OPTIONAL_KEYS.iter().any(|(k, _)| *k == key);
+        let optional = is_optional(key);
         ui.horizontal(|ui| {
             let text = if bad {
                 RichText::new(&label).color(red)
@@ -875,13 +591,10 @@ impl Default for ParamEditor {
 }
 
 fn optional_like(key: &str) -> Option<toml::Value> {
-    OPTIONAL_KEYS
-        .iter()
-        .find(|(k, _)| *k == key)
-        .map(|(_, d)| match d {
-            OptionalDefault::Float(f) => toml::Value::Float(*f),
-            OptionalDefault::Text(t) => toml::Value::String((*t).to_string()),
-        })
+    key_spec(key).and_then(|k| k.optional).map(|d| match d {
+        Start::Real(f) => toml::Value::Float(f),
+        Start::Text(t) => toml::Value::String(t.to_string()),
+    })
 }
 
 /// `file` with `section.key` set (or removed), if the schema accepts it.

@@ -4,6 +4,7 @@
 mod bench;
 mod conform;
 mod figures;
+pub mod keys;
 mod merge;
 mod modes;
 mod reproduce;
@@ -41,6 +42,8 @@ enum Command {
     Conform(conform::ConformArgs),
     /// Times the solver: one Reynolds solve and whole cycles.
     Bench(bench::BenchArgs),
+    /// Prints the reference of every preset key (Markdown).
+    Keys(keys::KeysArgs),
 }
 
 /// Parses the arguments and runs the command.
@@ -78,6 +81,7 @@ where
             None => figures::check_scale(&a).and_then(|()| reproduce::reproduce_seed(&a)),
         },
         Some(Command::Bench(a)) => bench::bench(&a),
+        Some(Command::Keys(a)) => keys::keys(&a),
         None => {
             println!("ringlab: give a command (run, sweep, modes, conform, figures, bench); see `ringlab --help`.");
             println!("Example: ringlab run presets/crf450r_motored.toml");

@@ -4,16 +4,17 @@
 
 use super::checker::{read_text, Checker, FileReader};
 use super::error::PresetError;
+use super::keys;
 use super::load::LoadedPreset;
 use super::schema::{LinerSection, PerOrder};
 use crate::physics::bore::{BoreDistortion, DistortionMap, DistortionOrder};
 
 /// Largest |amplitude| of one order, and of a map value (µm): ten times
 /// the worst published fired-engine distortion.
-const MAX_AMPLITUDE_UM: f64 = 200.0;
+pub(crate) const MAX_AMPLITUDE_UM: f64 = 200.0;
 
 /// Largest |thermal growth| (µm).
-const MAX_GROWTH_UM: f64 = 200.0;
+pub(crate) const MAX_GROWTH_UM: f64 = 200.0;
 
 /// Validates the bore keys of `[liner]`.
 pub(super) fn bore_distortion(
@@ -25,17 +26,10 @@ pub(super) fn bore_distortion(
 ) -> Result<BoreDistortion, PresetError> {
     let z_mm = &li.out_of_round_z_mm;
     for (k, &z) in z_mm.iter().enumerate() {
-        c.range(
-            "liner.out_of_round_z_mm",
-            z,
-            0.0,
-            stroke_mm.max(0.0),
-            false,
-            "mm (the ring's travel below its TDC position, up to the stroke)",
-        )?;
+        c.real_in(&keys::LINER_OUT_OF_ROUND_Z_MM, z, 0.0, stroke_mm.max(0.0))?;
         if k > 0 && z <= z_mm[k - 1] {
             return Err(c.fail(
-                "liner.out_of_round_z_mm",
+                &keys::LINER_OUT_OF_ROUND_Z_MM.path(),
                 z,
                 "strictly increasing axial stations",
             ));
@@ -45,7 +39,7 @@ pub(super) fn bore_distortion(
     let n_terms = li.out_of_round_orders.len();
     let amps = rows(
         c,
-        "liner.out_of_round_amplitudes_um",
+        &keys::LINER_OUT_OF_ROUND_AMPLITUDES_UM.path(),
         &li.out_of_round_amplitudes_um,
         n_terms,
         n_z,
@@ -53,7 +47,7 @@ pub(super) fn bore_distortion(
     )?;
     let phases = rows(
         c,
-        "liner.out_of_round_phases_deg",
+        &keys::LINER_OUT_OF_ROUND_PHASES_DEG.path(),
         &li.out_of_round_phases_deg,
         n_terms,
         n_z,
@@ -62,39 +56,22 @@ pub(super) fn bore_distortion(
     let mut orders = Vec::with_capacity(n_terms);
     for i in 0..n_terms {
         let n = li.out_of_round_orders[i];
-        if n == 1 {
-            return Err(c.fail(
-                "liner.out_of_round_orders",
-                n,
-                "integers 2 … 12 (order 1 is a shift of the bore axis, which the floating ring follows; order 0 is liner.thermal_growth_um)",
-            ));
-        }
-        let n = c.int_range("liner.out_of_round_orders", n, 2, 12)?;
+        let n = c.int(&keys::LINER_OUT_OF_ROUND_ORDERS, n)?;
         if li.out_of_round_orders[..i].contains(&(n as i64)) {
-            return Err(c.fail("liner.out_of_round_orders", n, "each order at most once"));
+            return Err(c.fail(
+                &keys::LINER_OUT_OF_ROUND_ORDERS.path(),
+                n,
+                "each order at most once",
+            ));
         }
         let mut amplitude_m = Vec::with_capacity(amps[i].len());
         for &a in &amps[i] {
-            let a = c.range(
-                "liner.out_of_round_amplitudes_um",
-                a,
-                -MAX_AMPLITUDE_UM,
-                MAX_AMPLITUDE_UM,
-                false,
-                "µm",
-            )?;
+            let a = c.real(&keys::LINER_OUT_OF_ROUND_AMPLITUDES_UM, a)?;
             amplitude_m.push(a * 1e-6);
         }
         let mut phase_rad = Vec::with_capacity(phases[i].len().max(1));
         for &ph in &phases[i] {
-            let ph = c.range(
-                "liner.out_of_round_phases_deg",
-                ph,
-                -360.0,
-                360.0,
-                false,
-                "deg",
-            )?;
+            let ph = c.real(&keys::LINER_OUT_OF_ROUND_PHASES_DEG, ph)?;
             phase_rad.push(ph.to_radians());
         }
         if phase_rad.is_empty() {
@@ -109,21 +86,14 @@ pub(super) fn bore_distortion(
     let g = &li.thermal_growth_um;
     if !(g.len() <= 1 || g.len() == n_z) {
         return Err(c.fail(
-            "liner.thermal_growth_um",
+            &keys::LINER_THERMAL_GROWTH_UM.path(),
             format!("{} values", g.len()),
             format!("none, one value, or one per entry of liner.out_of_round_z_mm ({n_z})"),
         ));
     }
     let mut growth_m = Vec::with_capacity(g.len());
     for &v in g {
-        let v = c.range(
-            "liner.thermal_growth_um",
-            v,
-            -MAX_GROWTH_UM,
-            MAX_GROWTH_UM,
-            false,
-            "µm",
-        )?;
+        let v = c.real(&keys::LINER_THERMAL_GROWTH_UM, v)?;
         growth_m.push(v * 1e-6);
     }
     let mut bore = BoreDistortion {
@@ -133,19 +103,19 @@ pub(super) fn bore_distortion(
         growth_m,
     };
     if let Some(rel) = &li.distortion_map_csv {
-        let key = "liner.distortion_map_csv";
+        let key = &keys::LINER_DISTORTION_MAP_CSV.path();
         let (shown, text) = read_text(lp, reader, key, rel)?;
         let (map, growth) = parse_map(&shown, &text, stroke_mm)?;
         if bore.has_growth() {
             return Err(c.fail(
-                "liner.thermal_growth_um",
+                &keys::LINER_THERMAL_GROWTH_UM.path(),
                 "(set)",
                 "none when liner.distortion_map_csv is given (the map's mean is the growth)",
             ));
         }
         if !bore.z_m.is_empty() {
             return Err(c.fail(
-                "liner.out_of_round_z_mm",
+                &keys::LINER_OUT_OF_ROUND_Z_MM.path(),
                 "(set)",
                 "none when liner.distortion_map_csv is given (the map has its own axial stations)",
             ));
@@ -216,6 +186,7 @@ fn parse_map(
         path: shown.to_string(),
         line,
         message,
+        key: Some(keys::LINER_DISTORTION_MAP_CSV.path()),
     };
     let mut header = false;
     let mut pts: Vec<(f64, f64, f64, usize)> = Vec::new();

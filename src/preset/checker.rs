@@ -3,6 +3,7 @@
 //! value and allowed range.
 
 use super::error::PresetError;
+use super::keys::{Key, Kind};
 use super::load::LoadedPreset;
 use super::locate::line_of;
 
@@ -15,19 +16,7 @@ pub fn read_fs(path: &std::path::Path) -> Result<String, String> {
     std::fs::read_to_string(path).map_err(|e| e.to_string())
 }
 
-/// A bound for a message: 10 significant figures, trailing zeros dropped.
-pub(crate) fn num(v: f64) -> String {
-    if v == 0.0 || !v.is_finite() {
-        return format!("{v}");
-    }
-    let digits = (9 - v.abs().log10().floor() as i32).max(0) as usize;
-    let s = format!("{v:.digits$}");
-    if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        s
-    }
-}
+pub(crate) use super::keys::num;
 
 pub(crate) struct Checker<'a> {
     pub(crate) lp: &'a LoadedPreset,
@@ -59,59 +48,56 @@ impl Checker<'_> {
         }
     }
 
-    /// lo < v ≤ hi (open below) or lo ≤ v ≤ hi (closed), finite. Bounds are
-    /// printed to 10 significant figures (no binary round-off noise).
-    pub(crate) fn range(
-        &self,
-        key: &str,
-        v: f64,
-        lo: f64,
-        hi: f64,
-        open_lo: bool,
-        unit: &str,
-    ) -> Result<f64, PresetError> {
+    /// A real value within the key's declared bounds (finite).
+    pub(crate) fn real(&self, k: &Key, v: f64) -> Result<f64, PresetError> {
+        let (lo, hi) = match k.kind {
+            Kind::Real { lo, hi, .. } | Kind::Reals { lo, hi, .. } | Kind::Table { lo, hi, .. } => {
+                (lo, hi)
+            }
+            _ => (f64::NEG_INFINITY, f64::INFINITY),
+        };
+        self.real_in(k, v, lo, hi)
+    }
+
+    /// A real value within `lo`, `hi`: the key's bounds as a cross-key rule
+    /// narrows them (lo < v ≤ hi if the key's range is open below, else
+    /// lo ≤ v ≤ hi; finite). The message quotes the key's unit and rule.
+    pub(crate) fn real_in(&self, k: &Key, v: f64, lo: f64, hi: f64) -> Result<f64, PresetError> {
+        let open_lo = matches!(
+            k.kind,
+            Kind::Real { open_lo: true, .. }
+                | Kind::Reals { open_lo: true, .. }
+                | Kind::Table { open_lo: true, .. }
+        );
         let ok_lo = if open_lo { v > lo } else { v >= lo };
         if v.is_finite() && ok_lo && v <= hi {
             Ok(v)
         } else {
-            let b = if open_lo { "(" } else { "[" };
-            Err(self.fail(
-                key,
-                v,
-                format!("{b}{}, {}] {unit}", num(lo), num(hi))
-                    .trim_end()
-                    .to_string(),
-            ))
+            Err(self.fail(&k.path(), v, k.allowed_real(lo, hi)))
         }
     }
 
-    pub(crate) fn int_range(
-        &self,
-        key: &str,
-        v: i64,
-        lo: i64,
-        hi: i64,
-    ) -> Result<usize, PresetError> {
+    /// A whole number within the key's bounds.
+    pub(crate) fn int(&self, k: &Key, v: i64) -> Result<usize, PresetError> {
+        let (lo, hi) = match k.kind {
+            Kind::Int { lo, hi } | Kind::Ints { lo, hi } => (lo, hi),
+            _ => (0, i64::MAX),
+        };
         if (lo..=hi).contains(&v) {
             Ok(v as usize)
         } else {
-            Err(self.fail(key, v, format!("integers {lo} … {hi}")))
+            Err(self.fail(&k.path(), v, k.allowed()))
         }
     }
 
-    pub(crate) fn choice<'s>(
-        &self,
-        key: &str,
-        v: &str,
-        allowed: &[&'s str],
-    ) -> Result<&'s str, PresetError> {
-        allowed.iter().find(|a| **a == v).copied().ok_or_else(|| {
-            self.fail(
-                key,
-                format!("\"{v}\""),
-                format!("one of {}", allowed.join(", ")),
-            )
-        })
+    /// One of the key's choices.
+    pub(crate) fn choice(&self, k: &Key, v: &str) -> Result<&'static str, PresetError> {
+        let allowed = k.choices().unwrap_or(&[]);
+        allowed
+            .iter()
+            .find(|a| **a == v)
+            .copied()
+            .ok_or_else(|| self.fail(&k.path(), format!("\"{v}\""), k.allowed()))
     }
 }
 
@@ -126,6 +112,7 @@ pub(crate) fn read_text(
     let text = reader(&path).map_err(|reason| PresetError::Io {
         path: format!("{shown} (named by {key})"),
         reason,
+        key: Some(key.to_string()),
     })?;
     Ok((shown, text))
 }

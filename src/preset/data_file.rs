@@ -19,6 +19,7 @@ pub fn read_table2(path: &str) -> Result<Table2, PresetError> {
     let text = std::fs::read_to_string(path).map_err(|e| PresetError::Io {
         path: path.to_string(),
         reason: e.to_string(),
+        key: None,
     })?;
     parse_table2(path, &text)
 }
@@ -29,6 +30,7 @@ pub fn parse_table2(path: &str, text: &str) -> Result<Table2, PresetError> {
         path: path.to_string(),
         line,
         message,
+        key: None,
     };
     let mut headers: Option<[String; 2]> = None;
     let mut a = Vec::new();

@@ -8,7 +8,12 @@ use thiserror::Error;
 pub enum PresetError {
     /// The file could not be read.
     #[error("{path}: cannot read the file: {reason}")]
-    Io { path: String, reason: String },
+    Io {
+        path: String,
+        reason: String,
+        /// The preset key that names the file (None: the preset itself).
+        key: Option<String>,
+    },
     /// TOML syntax, type or unknown-key error.
     #[error("{path}:{line}:{column}: {message}")]
     Parse {
@@ -34,5 +39,8 @@ pub enum PresetError {
         path: String,
         line: usize,
         message: String,
+        /// The preset key that names the file (None where the file was
+        /// read on its own).
+        key: Option<String>,
     },
 }

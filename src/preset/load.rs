@@ -26,6 +26,7 @@ pub fn load_preset(path: &str, overrides: &[String]) -> Result<LoadedPreset, Pre
     let source = std::fs::read_to_string(path).map_err(|e| PresetError::Io {
         path: path.to_string(),
         reason: e.to_string(),
+        key: None,
     })?;
     let base_dir = std::path::Path::new(path)
         .parent()

@@ -5,6 +5,7 @@ mod bore_input;
 mod checker;
 pub mod data_file;
 pub mod error;
+pub mod keys;
 pub mod load;
 pub mod locate;
 pub mod schema;

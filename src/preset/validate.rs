@@ -7,6 +7,7 @@ use super::checker::{num, read_text};
 pub use super::checker::{read_fs, FileReader};
 use super::data_file::{parse_table2, Table2};
 use super::error::PresetError;
+use super::keys;
 use super::load::LoadedPreset;
 use crate::model::params::{
     CavitationModel, EngineParams, ModelKind, NumericsParams, Params, RingParams,
@@ -16,7 +17,7 @@ use crate::physics::conjunction::BoundaryFriction;
 use crate::physics::cylinder_pressure::{CylinderPressure, Wiebe, WiebeTarget};
 use crate::physics::face_profile::FaceProfile;
 use crate::physics::liner_temperature::LinerTemperature;
-use crate::physics::lubricant::{Lubricant, ETA_INF_PA_S};
+use crate::physics::lubricant::Lubricant;
 use crate::physics::ring_tension::elastic_pressure_pa;
 
 const BAR: f64 = 1e5;
@@ -25,11 +26,25 @@ const C_TO_K: f64 = 273.15;
 fn read_data(
     lp: &LoadedPreset,
     reader: FileReader<'_>,
-    key: &str,
+    key: &keys::Key,
     rel: &str,
 ) -> Result<(String, Table2), PresetError> {
-    let (shown, text) = read_text(lp, reader, key, rel)?;
-    let t = parse_table2(&shown, &text)?;
+    let path = key.path();
+    let (shown, text) = read_text(lp, reader, &path, rel)?;
+    let t = parse_table2(&shown, &text).map_err(|e| match e {
+        PresetError::DataFile {
+            path: p,
+            line,
+            message,
+            ..
+        } => PresetError::DataFile {
+            path: p,
+            line,
+            message,
+            key: Some(path.clone()),
+        },
+        other => other,
+    })?;
     Ok((shown, t))
 }
 
@@ -44,6 +59,7 @@ fn pressure_scale(shown: &str, header: &str) -> Result<f64, PresetError> {
             return Err(PresetError::DataFile {
                 path: shown.to_string(),
                 line: 1,
+                key: Some(keys::PRESSURE_FILE.path()),
                 message: format!(
                     "second column '{other}' must name its unit: pressure_pa, pressure_kpa, pressure_bar, pressure_mpa or pressure_psi"
                 ),
@@ -57,6 +73,7 @@ fn pressure_trace_csv(shown: &str, t: &Table2) -> Result<CylinderPressure, Prese
         path: shown.to_string(),
         line: row,
         message,
+        key: Some(keys::PRESSURE_FILE.path()),
     };
     if t.headers[0] != "crank_deg" {
         return Err(at(
@@ -121,25 +138,22 @@ fn pressure_distribution(
     let n_terms = r.pressure_orders.len();
     if r.pressure_amplitudes.len() != n_terms {
         return Err(c.fail(
-            "ring.pressure_amplitudes",
+            &keys::RING_PRESSURE_AMPLITUDES.path(),
             format!("{} values", r.pressure_amplitudes.len()),
             format!("one amplitude per entry of ring.pressure_orders ({n_terms})"),
         ));
     }
     let mut terms = Vec::with_capacity(n_terms);
     for i in 0..n_terms {
-        let n = c.int_range("ring.pressure_orders", r.pressure_orders[i], 2, 12)?;
+        let n = c.int(&keys::RING_PRESSURE_ORDERS, r.pressure_orders[i])?;
         if terms.iter().any(|&(m, _)| m as usize == n) {
-            return Err(c.fail("ring.pressure_orders", n, "each order at most once"));
+            return Err(c.fail(
+                &keys::RING_PRESSURE_ORDERS.path(),
+                n,
+                "each order at most once",
+            ));
         }
-        let a = c.range(
-            "ring.pressure_amplitudes",
-            r.pressure_amplitudes[i],
-            -0.9,
-            0.9,
-            false,
-            "(fraction of the mean pressure)",
-        )?;
+        let a = c.real(&keys::RING_PRESSURE_AMPLITUDES, r.pressure_amplitudes[i])?;
         terms.push((n as u32, a));
     }
     // Positive over the arc θ_g/2 … 2π − θ_g/2, checked on a grid far finer
@@ -158,7 +172,7 @@ fn pressure_distribution(
         .fold(f64::INFINITY, f64::min);
     if min < 0.05 {
         return Err(c.fail(
-            "ring.pressure_amplitudes",
+            &keys::RING_PRESSURE_AMPLITUDES.path(),
             format!(
                 "{:?} (lowest pressure {:.2} of the mean)",
                 r.pressure_amplitudes, min
@@ -173,32 +187,16 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
     let c = Checker { lp };
     let f = &lp.file;
     let e = &f.engine;
-    let bore_mm = c.range("engine.bore_mm", e.bore_mm, 20.0, 500.0, true, "mm")?;
-    let stroke_mm = c.range("engine.stroke_mm", e.stroke_mm, 10.0, 600.0, true, "mm")?;
-    let conrod_mm = c.range(
-        "engine.conrod_mm",
+    let bore_mm = c.real(&keys::ENGINE_BORE_MM, e.bore_mm)?;
+    let stroke_mm = c.real(&keys::ENGINE_STROKE_MM, e.stroke_mm)?;
+    let conrod_mm = c.real_in(
+        &keys::ENGINE_CONROD_MM,
         e.conrod_mm,
         0.75 * stroke_mm,
         3000.0,
-        true,
-        "mm (more than 1.5 × the crank radius)",
     )?;
-    let speed_rpm = c.range(
-        "engine.speed_rpm",
-        e.speed_rpm,
-        100.0,
-        20000.0,
-        false,
-        "rpm",
-    )?;
-    let cr = c.range(
-        "engine.compression_ratio",
-        e.compression_ratio,
-        1.5,
-        30.0,
-        true,
-        "",
-    )?;
+    let speed_rpm = c.real(&keys::ENGINE_SPEED_RPM, e.speed_rpm)?;
+    let cr = c.real(&keys::ENGINE_COMPRESSION_RATIO, e.compression_ratio)?;
     let engine = EngineParams {
         bore_m: bore_mm * 1e-3,
         stroke_m: stroke_mm * 1e-3,
@@ -208,72 +206,38 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
     };
 
     let r = &f.ring;
-    let b_mm = c.range("ring.face_width_mm", r.face_width_mm, 0.2, 10.0, true, "mm")?;
-    let d_mm = c.range(
-        "ring.radial_thickness_mm",
+    let b_mm = c.real(&keys::RING_FACE_WIDTH_MM, r.face_width_mm)?;
+    let d_mm = c.real_in(
+        &keys::RING_RADIAL_THICKNESS_MM,
         r.radial_thickness_mm,
         0.3,
         0.25 * bore_mm,
-        true,
-        "mm (up to a quarter of the bore)",
     )?;
-    let closed_mm = c.range(
-        "ring.closed_gap_mm",
+    let closed_mm = c.real_in(
+        &keys::RING_CLOSED_GAP_MM,
         r.closed_gap_mm,
         0.0,
         0.1 * bore_mm,
-        false,
-        "mm",
     )?;
-    let free_mm = c.range(
-        "ring.free_gap_mm",
-        r.free_gap_mm,
-        closed_mm,
-        bore_mm,
-        true,
-        "mm (more than ring.closed_gap_mm)",
-    )?;
-    let crown_um = c.range(
-        "ring.crown_height_um",
-        r.crown_height_um,
-        0.0,
-        200.0,
-        false,
-        "µm",
-    )?;
+    let free_mm = c.real_in(&keys::RING_FREE_GAP_MM, r.free_gap_mm, closed_mm, bore_mm)?;
+    let crown_um = c.real(&keys::RING_CROWN_HEIGHT_UM, r.crown_height_um)?;
     let half = 0.5 * b_mm;
-    let offset_mm = c.range(
-        "ring.profile_offset_mm",
+    let offset_mm = c.real_in(
+        &keys::RING_PROFILE_OFFSET_MM,
         r.profile_offset_mm,
         -half,
         half,
-        false,
-        "mm (within the face width)",
     )?;
-    let e2 = c.range(
-        "ring.youngs_modulus_gpa",
-        r.youngs_modulus_gpa,
-        10.0,
-        1000.0,
-        true,
-        "GPa",
-    )? * 1e9;
-    let nu2 = c.range("ring.poisson", r.poisson, 0.0, 0.499, false, "")?;
-    let rho2 = c.range(
-        "ring.density_kg_m3",
-        r.density_kg_m3,
-        500.0,
-        25000.0,
-        true,
-        "kg/m³",
-    )?;
+    let e2 = c.real(&keys::RING_YOUNGS_MODULUS_GPA, r.youngs_modulus_gpa)? * 1e9;
+    let nu2 = c.real(&keys::RING_POISSON, r.poisson)?;
+    let rho2 = c.real(&keys::RING_DENSITY_KG_M3, r.density_kg_m3)?;
     let b_m = b_mm * 1e-3;
     let d_m = d_mm * 1e-3;
     let r2 = 0.5 * engine.bore_m - 0.5 * d_m;
     let p_e = match (r.elastic_pressure_mpa, r.tangential_tension_n) {
-        (Some(pe), _) => c.range("ring.elastic_pressure_mpa", pe, 0.0, 10.0, true, "MPa")? * 1e6,
+        (Some(pe), _) => c.real(&keys::RING_ELASTIC_PRESSURE_MPA, pe)? * 1e6,
         (None, Some(ft)) => {
-            let ft = c.range("ring.tangential_tension_n", ft, 0.0, 1000.0, true, "N")?;
+            let ft = c.real(&keys::RING_TANGENTIAL_TENSION_N, ft)?;
             2.0 * ft / (engine.bore_m * b_m)
         }
         (None, None) => elastic_pressure_pa(e2, b_m, d_m, r2, free_mm * 1e-3, closed_mm * 1e-3),
@@ -285,11 +249,12 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
             face_width_m: b_m,
         },
         Some(rel) => {
-            let (shown, t) = read_data(lp, reader, "ring.profile_csv", rel)?;
+            let (shown, t) = read_data(lp, reader, &keys::RING_PROFILE_CSV, rel)?;
             let at = |line: usize, message: String| PresetError::DataFile {
                 path: shown.clone(),
                 line,
                 message,
+                key: Some(keys::RING_PROFILE_CSV.path()),
             };
             if t.headers[0] != "x_mm" || t.headers[1] != "h_um" {
                 return Err(at(
@@ -334,89 +299,34 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
         density_kg_m3: rho2,
         elastic_pressure_pa: p_e,
         pressure_fourier,
-        modal_damping_ratio: c.range(
-            "ring.modal_damping_ratio",
-            r.modal_damping_ratio,
-            0.0,
-            1.0,
-            false,
-            "",
-        )?,
+        modal_damping_ratio: c.real(&keys::RING_MODAL_DAMPING_RATIO, r.modal_damping_ratio)?,
     };
 
-    let e1 = c.range(
-        "liner.youngs_modulus_gpa",
-        f.liner.youngs_modulus_gpa,
-        10.0,
-        1000.0,
-        true,
-        "GPa",
-    )? * 1e9;
-    let nu1 = c.range("liner.poisson", f.liner.poisson, 0.0, 0.499, false, "")?;
+    let e1 = c.real(&keys::LINER_YOUNGS_MODULUS_GPA, f.liner.youngs_modulus_gpa)? * 1e9;
+    let nu1 = c.real(&keys::LINER_POISSON, f.liner.poisson)?;
     let bore = super::bore_input::bore_distortion(&c, lp, reader, &f.liner, f.engine.stroke_mm)?;
 
     let l = &f.lubricant;
-    let eta0 = c.range(
-        "lubricant.viscosity_mpas",
-        l.viscosity_mpas,
-        ETA_INF_PA_S * 1e3 * 1.01,
-        1e5,
-        true,
-        "mPa·s (above Houpert's η∞ = 0.0631 mPa·s)",
-    )? * 1e-3;
-    let rho0 = c.range(
-        "lubricant.density_kg_m3",
-        l.density_kg_m3,
-        300.0,
-        2000.0,
-        true,
-        "kg/m³",
-    )?;
-    let t0_c = c.range(
-        "lubricant.reference_temp_c",
-        l.reference_temp_c,
-        -40.0,
-        300.0,
-        false,
-        "°C",
-    )?;
-    let alpha = c.range(
-        "lubricant.pressure_viscosity_1_pa",
+    let eta0 = c.real(&keys::LUBRICANT_VISCOSITY_MPAS, l.viscosity_mpas)? * 1e-3;
+    let rho0 = c.real(&keys::LUBRICANT_DENSITY_KG_M3, l.density_kg_m3)?;
+    let t0_c = c.real(&keys::LUBRICANT_REFERENCE_TEMP_C, l.reference_temp_c)?;
+    let alpha = c.real(
+        &keys::LUBRICANT_PRESSURE_VISCOSITY_1_PA,
         l.pressure_viscosity_1_pa,
-        0.0,
-        1e-7,
-        false,
-        "1/Pa",
     )?;
-    let beta = c.range(
-        "lubricant.temperature_viscosity_1_k",
+    let beta = c.real(
+        &keys::LUBRICANT_TEMPERATURE_VISCOSITY_1_K,
         l.temperature_viscosity_1_k,
-        0.0,
-        0.2,
-        false,
-        "1/K",
     )?;
-    let gamma = c.range(
-        "lubricant.thermal_expansion_1_k",
+    let gamma = c.real(
+        &keys::LUBRICANT_THERMAL_EXPANSION_1_K,
         l.thermal_expansion_1_k,
-        0.0,
-        0.01,
-        false,
-        "1/K",
     )?;
-    let p_cav = c.range(
-        "lubricant.cavitation_pressure_bar",
+    let p_cav = c.real(
+        &keys::LUBRICANT_CAVITATION_PRESSURE_BAR,
         l.cavitation_pressure_bar,
-        0.0,
-        5.0,
-        false,
-        "bar (absolute)",
     )? * BAR;
-    c.choice(
-        "lubricant.cavitation_model",
-        &l.cavitation_model,
-        &["swift_stieber"],
-    )?;
+    c.choice(&keys::LUBRICANT_CAVITATION_MODEL, &l.cavitation_model)?;
     let lubricant = Lubricant {
         viscosity_pa_s: eta0,
         density_kg_m3: rho0,
@@ -427,154 +337,53 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
     };
 
     let t = &f.temperature;
-    let t_tdc = c.range(
-        "temperature.liner_tdc_c",
-        t.liner_tdc_c,
-        -40.0,
-        350.0,
-        false,
-        "°C",
-    )?;
-    let t_bdc = c.range(
-        "temperature.liner_bdc_c",
-        t.liner_bdc_c,
-        -40.0,
-        350.0,
-        false,
-        "°C",
-    )?;
+    let t_tdc = c.real(&keys::TEMPERATURE_LINER_TDC_C, t.liner_tdc_c)?;
+    let t_bdc = c.real(&keys::TEMPERATURE_LINER_BDC_C, t.liner_bdc_c)?;
 
     let s = &f.surface;
-    let sigma = c.range("surface.sigma_um", s.sigma_um, 0.0, 20.0, true, "µm")? * 1e-6;
-    let xks = c.range(
-        "surface.xi_kappa_sigma",
-        s.xi_kappa_sigma,
-        0.0,
-        1.0,
-        true,
-        "",
-    )?;
-    let sok = c.range(
-        "surface.sigma_over_kappa",
-        s.sigma_over_kappa,
-        0.0,
-        1.0,
-        true,
-        "",
-    )?;
-    let tau0 = c.range(
-        "surface.eyring_stress_mpa",
-        s.eyring_stress_mpa,
-        0.0,
-        200.0,
-        false,
-        "MPa",
-    )? * 1e6;
-    let zeta = c.range(
-        "surface.asperity_shear",
-        s.asperity_shear,
-        0.0,
-        1.0,
-        false,
-        "",
-    )?;
-    let gt = match c.choice(
-        "surface.gt_functions",
-        &s.gt_functions,
-        &["polynomial", "exact"],
-    )? {
+    let sigma = c.real(&keys::SURFACE_SIGMA_UM, s.sigma_um)? * 1e-6;
+    let xks = c.real(&keys::SURFACE_XI_KAPPA_SIGMA, s.xi_kappa_sigma)?;
+    let sok = c.real(&keys::SURFACE_SIGMA_OVER_KAPPA, s.sigma_over_kappa)?;
+    let tau0 = c.real(&keys::SURFACE_EYRING_STRESS_MPA, s.eyring_stress_mpa)? * 1e6;
+    let zeta = c.real(&keys::SURFACE_ASPERITY_SHEAR, s.asperity_shear)?;
+    let gt = match c.choice(&keys::SURFACE_GT_FUNCTIONS, &s.gt_functions)? {
         "exact" => GtFunctions::Exact,
         _ => GtFunctions::Polynomial,
     };
 
     let p = &f.pressure;
-    let p_in = c.range(
-        "pressure.intake_pressure_bar",
-        p.intake_pressure_bar,
-        0.0,
-        10.0,
-        true,
-        "bar",
-    )? * BAR;
-    let p_ex = c.range(
-        "pressure.exhaust_pressure_bar",
-        p.exhaust_pressure_bar,
-        0.0,
-        10.0,
-        true,
-        "bar",
-    )? * BAR;
-    let p_cc = c.range(
-        "pressure.crankcase_pressure_bar",
+    let p_in = c.real(&keys::PRESSURE_INTAKE_PRESSURE_BAR, p.intake_pressure_bar)? * BAR;
+    let p_ex = c.real(&keys::PRESSURE_EXHAUST_PRESSURE_BAR, p.exhaust_pressure_bar)? * BAR;
+    let p_cc = c.real(
+        &keys::PRESSURE_CRANKCASE_PRESSURE_BAR,
         p.crankcase_pressure_bar,
-        0.0,
-        10.0,
-        true,
-        "bar",
     )? * BAR;
     let cylinder = engine.cylinder();
-    let chamber = match c.choice("pressure.kind", &p.kind, &["motored", "wiebe", "csv"])? {
+    let chamber = match c.choice(&keys::PRESSURE_KIND, &p.kind)? {
         "motored" => CylinderPressure::Motored {
             cylinder,
             intake_pa: p_in,
             exhaust_pa: p_ex,
-            exponent: c.range(
-                "pressure.polytropic_exponent",
-                p.polytropic_exponent,
-                1.0,
-                1.67,
-                false,
-                "",
-            )?,
+            exponent: c.real(&keys::PRESSURE_POLYTROPIC_EXPONENT, p.polytropic_exponent)?,
         },
         "wiebe" => {
             let target = match p.wiebe_heat_input_j {
-                Some(q) => WiebeTarget::HeatInputJ(c.range(
-                    "pressure.wiebe_heat_input_j",
-                    q,
-                    0.0,
-                    1e5,
-                    true,
-                    "J",
-                )?),
+                Some(q) => WiebeTarget::HeatInputJ(c.real(&keys::PRESSURE_WIEBE_HEAT_INPUT_J, q)?),
                 None => WiebeTarget::PeakPa(
-                    c.range(
-                        "pressure.wiebe_peak_bar",
+                    c.real_in(
+                        &keys::PRESSURE_WIEBE_PEAK_BAR,
                         p.wiebe_peak_bar,
                         p_in / BAR * cr.powf(1.0),
                         400.0,
-                        true,
-                        "bar (above the compression pressure)",
                     )? * BAR,
                 ),
             };
             let w = Wiebe {
-                start_deg: c.range(
-                    "pressure.wiebe_start_deg",
-                    p.wiebe_start_deg,
-                    -90.0,
-                    60.0,
-                    false,
-                    "deg",
-                )?,
-                duration_deg: c.range(
-                    "pressure.wiebe_duration_deg",
-                    p.wiebe_duration_deg,
-                    5.0,
-                    150.0,
-                    false,
-                    "deg",
-                )?,
-                shape: c.range("pressure.wiebe_shape", p.wiebe_shape, 0.0, 10.0, false, "")?,
-                efficiency: c.range(
-                    "pressure.wiebe_efficiency",
-                    p.wiebe_efficiency,
-                    0.0,
-                    20.0,
-                    true,
-                    "",
-                )?,
-                gamma: c.range("pressure.wiebe_gamma", p.wiebe_gamma, 1.0, 1.67, true, "")?,
+                start_deg: c.real(&keys::PRESSURE_WIEBE_START_DEG, p.wiebe_start_deg)?,
+                duration_deg: c.real(&keys::PRESSURE_WIEBE_DURATION_DEG, p.wiebe_duration_deg)?,
+                shape: c.real(&keys::PRESSURE_WIEBE_SHAPE, p.wiebe_shape)?,
+                efficiency: c.real(&keys::PRESSURE_WIEBE_EFFICIENCY, p.wiebe_efficiency)?,
+                gamma: c.real(&keys::PRESSURE_WIEBE_GAMMA, p.wiebe_gamma)?,
                 target,
             };
             CylinderPressure::wiebe(cylinder, p_in, p_ex, &w)
@@ -582,195 +391,93 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
         _ => {
             let rel = p.file.as_deref().ok_or_else(|| {
                 c.fail(
-                    "pressure.file",
+                    &keys::PRESSURE_FILE.path(),
                     "(missing)",
                     "a CSV file path, required when pressure.kind = \"csv\"",
                 )
             })?;
-            let (shown, t) = read_data(lp, reader, "pressure.file", rel)?;
+            let (shown, t) = read_data(lp, reader, &keys::PRESSURE_FILE, rel)?;
             pressure_trace_csv(&shown, &t)?
         }
     };
 
     let n = &f.numerics;
-    let step = c.range(
-        "numerics.crank_step_deg",
-        n.crank_step_deg,
-        0.05,
-        5.0,
-        false,
-        "deg",
-    )?;
+    let step = c.real(&keys::NUMERICS_CRANK_STEP_DEG, n.crank_step_deg)?;
     let per = 720.0 / step;
     if (per - per.round()).abs() > 1e-9 {
         return Err(c.fail(
-            "numerics.crank_step_deg",
+            &keys::NUMERICS_CRANK_STEP_DEG.path(),
             step,
             "0.05 … 5 deg, dividing 720° into a whole number of steps",
         ));
     }
     let numerics = NumericsParams {
         crank_step_deg: step,
-        nodes_x: c.int_range("numerics.nodes_x", n.nodes_x, 11, 4001)?,
-        nodes_theta: c.int_range("numerics.nodes_theta", n.nodes_theta, 12, 720)?,
-        max_cycles: c.int_range("numerics.max_cycles", n.max_cycles, 2, 100)?,
-        periodicity_tol: c.range(
-            "numerics.periodicity_tol",
-            n.periodicity_tol,
-            0.0,
-            0.1,
-            true,
-            "",
-        )?,
-        balance_tol: c.range(
-            "numerics.balance_tol",
-            n.balance_tol,
-            1e-12,
-            1e-2,
-            false,
-            "",
-        )?,
+        nodes_x: c.int(&keys::NUMERICS_NODES_X, n.nodes_x)?,
+        nodes_theta: c.int(&keys::NUMERICS_NODES_THETA, n.nodes_theta)?,
+        max_cycles: c.int(&keys::NUMERICS_MAX_CYCLES, n.max_cycles)?,
+        periodicity_tol: c.real(&keys::NUMERICS_PERIODICITY_TOL, n.periodicity_tol)?,
+        balance_tol: c.real(&keys::NUMERICS_BALANCE_TOL, n.balance_tol)?,
     };
     let g = &f.gas;
-    let tlc = c.range(
-        "gas.top_land_clearance_mm",
+    let tlc = c.real_in(
+        &keys::GAS_TOP_LAND_CLEARANCE_MM,
         g.top_land_clearance_mm,
         0.0,
         0.9 * d_mm,
-        true,
-        "mm (less than the ring's radial thickness)",
     )?;
-    let slc = c.range(
-        "gas.second_land_clearance_mm",
+    let slc = c.real_in(
+        &keys::GAS_SECOND_LAND_CLEARANCE_MM,
         g.second_land_clearance_mm,
         0.0,
         0.9 * d_mm,
-        true,
-        "mm (less than the ring's radial thickness)",
     )?;
     let gas = crate::physics::gas::GasGeometry {
         bore_m: engine.bore_m,
         ring_face_width_m: b_m,
         ring_radial_thickness_m: d_m,
-        top_land_height_m: c.range(
-            "gas.top_land_height_mm",
-            g.top_land_height_mm,
-            0.0,
-            50.0,
-            true,
-            "mm",
-        )? * 1e-3,
+        top_land_height_m: c.real(&keys::GAS_TOP_LAND_HEIGHT_MM, g.top_land_height_mm)? * 1e-3,
         top_land_clearance_m: tlc * 1e-3,
-        side_clearance_m: c.range(
-            "gas.side_clearance_um",
-            g.side_clearance_um,
-            0.0,
-            500.0,
-            true,
-            "µm",
-        )? * 1e-6,
-        flank_residual_height_m: c.range(
-            "gas.flank_residual_um",
+        side_clearance_m: c.real(&keys::GAS_SIDE_CLEARANCE_UM, g.side_clearance_um)? * 1e-6,
+        flank_residual_height_m: c.real_in(
+            &keys::GAS_FLANK_RESIDUAL_UM,
             g.flank_residual_um,
             0.0,
             0.5 * g.side_clearance_um.max(0.0),
-            true,
-            "µm (below half the side clearance)",
         )? * 1e-6,
         upper_flank_length_m: (d_mm - tlc) * 1e-3,
         lower_flank_length_m: (d_mm - slc) * 1e-3,
-        groove_back_clearance_m: c.range(
-            "gas.groove_back_clearance_mm",
+        groove_back_clearance_m: c.real(
+            &keys::GAS_GROOVE_BACK_CLEARANCE_MM,
             g.groove_back_clearance_mm,
-            0.0,
-            10.0,
-            true,
-            "mm",
         )? * 1e-3,
-        second_land_height_m: c.range(
-            "gas.second_land_height_mm",
-            g.second_land_height_mm,
-            0.0,
-            50.0,
-            true,
-            "mm",
-        )? * 1e-3,
+        second_land_height_m: c.real(&keys::GAS_SECOND_LAND_HEIGHT_MM, g.second_land_height_mm)?
+            * 1e-3,
         second_land_clearance_m: slc * 1e-3,
         ring_gap_closed_m: closed_mm.max(1e-6) * 1e-3,
-        ring_gap_depth_m: c.range(
-            "gas.ring_gap_depth_mm",
+        ring_gap_depth_m: c.real_in(
+            &keys::GAS_RING_GAP_DEPTH_MM,
             g.ring_gap_depth_mm,
             0.0,
             d_mm,
-            true,
-            "mm (up to the ring's radial thickness)",
         )? * 1e-3,
-        second_ring_gap_m: c.range(
-            "gas.second_ring_gap_mm",
-            g.second_ring_gap_mm,
-            0.0,
-            10.0,
-            true,
-            "mm",
-        )? * 1e-3,
-        second_ring_gap_depth_m: c.range(
-            "gas.second_ring_gap_depth_mm",
+        second_ring_gap_m: c.real(&keys::GAS_SECOND_RING_GAP_MM, g.second_ring_gap_mm)? * 1e-3,
+        second_ring_gap_depth_m: c.real(
+            &keys::GAS_SECOND_RING_GAP_DEPTH_MM,
             g.second_ring_gap_depth_mm,
-            0.0,
-            10.0,
-            true,
-            "mm",
         )? * 1e-3,
-        top_land_temperature_k: c.range(
-            "gas.top_land_temp_c",
-            g.top_land_temp_c,
-            -50.0,
-            1000.0,
-            false,
-            "°C",
-        )? + C_TO_K,
-        groove_temperature_k: c.range(
-            "gas.groove_temp_c",
-            g.groove_temp_c,
-            -50.0,
-            1000.0,
-            false,
-            "°C",
-        )? + C_TO_K,
-        second_land_temperature_k: c.range(
-            "gas.second_land_temp_c",
-            g.second_land_temp_c,
-            -50.0,
-            1000.0,
-            false,
-            "°C",
-        )? + C_TO_K,
-        crankcase_temperature_k: c.range(
-            "gas.crankcase_temp_c",
-            g.crankcase_temp_c,
-            -50.0,
-            500.0,
-            false,
-            "°C",
-        )? + C_TO_K,
-        gamma: c.range("gas.gamma", g.gamma, 1.0, 1.67, true, "")?,
-        r_gas_j_per_kg_k: c.range(
-            "gas.gas_constant_j_kg_k",
-            g.gas_constant_j_kg_k,
-            50.0,
-            5000.0,
-            false,
-            "J/(kg·K)",
-        )?,
+        top_land_temperature_k: c.real(&keys::GAS_TOP_LAND_TEMP_C, g.top_land_temp_c)? + C_TO_K,
+        groove_temperature_k: c.real(&keys::GAS_GROOVE_TEMP_C, g.groove_temp_c)? + C_TO_K,
+        second_land_temperature_k: c.real(&keys::GAS_SECOND_LAND_TEMP_C, g.second_land_temp_c)?
+            + C_TO_K,
+        crankcase_temperature_k: c.real(&keys::GAS_CRANKCASE_TEMP_C, g.crankcase_temp_c)? + C_TO_K,
+        gamma: c.real(&keys::GAS_GAMMA, g.gamma)?,
+        r_gas_j_per_kg_k: c.real(&keys::GAS_GAS_CONSTANT_J_KG_K, g.gas_constant_j_kg_k)?,
         viscosity: crate::physics::gas::Sutherland::AIR,
     };
     gas.validate()
         .map_err(|e| c.fail("gas", "(geometry)", e.to_string()))?;
-    let model_name = c.choice(
-        "model.kind",
-        &f.model.kind,
-        &["rigid", "flexible", "blowby"],
-    )?;
+    let model_name = c.choice(&keys::MODEL_KIND, &f.model.kind)?;
     let model = ModelKind::parse(model_name).unwrap_or_default();
 
     let params = Params {
@@ -814,7 +521,7 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
             if pz < 0.05 * p_e {
                 let g = params.bore.growth_at_m(z) * 1e6;
                 return Err(c.fail(
-                    "liner.thermal_growth_um",
+                    &keys::LINER_THERMAL_GROWTH_UM.path(),
                     num(g),
                     format!(
                         "a growth that leaves the ring at least 5 % of its installed elastic pressure ({} MPa); at {:.1} mm it would fall to {} MPa",
