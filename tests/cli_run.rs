@@ -172,11 +172,11 @@ fn figures_of_a_run_and_a_sweep() {
         "cycle_film",
         "cycle_friction",
         "cycle_power",
-        "cycle_pressures",
+        "cycle_pressure",
     ] {
         let svg = std::fs::read_to_string(figs.join(format!("{name}.svg"))).expect("svg");
         assert!(
-            svg.starts_with("<svg") && svg.contains("crank angle (deg"),
+            svg.starts_with("<svg") && svg.contains("crank angle φ (°)"),
             "{name}.svg"
         );
         let png = std::fs::read(figs.join(format!("{name}.png"))).expect("png");

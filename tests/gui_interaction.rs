@@ -335,7 +335,7 @@ fn auto_rerun_starts_after_a_pause_in_editing() {
 
 #[test]
 fn plots_hide_what_a_model_does_not_compute() {
-    use ringlab::app::plot_spec::{cycle_specs, Source};
+    use ringlab::figures::cycle_spec::{cycle_specs, Source};
     use ringlab::model::Frame;
     let frames: Vec<Frame> = (0..8)
         .map(|i| {
@@ -345,13 +345,15 @@ fn plots_hide_what_a_model_does_not_compute() {
             f
         })
         .collect();
-    let src = |frames| Source {
-        name: "",
-        frames,
-        dashed: false,
-        color: None,
-    };
-    let ids = |specs: &[ringlab::app::plot_spec::PlotSpec]| -> Vec<&str> {
+    fn src(frames: &Vec<Frame>) -> Source<'_> {
+        Source {
+            name: "",
+            table: frames,
+            dashed: false,
+            color: None,
+        }
+    }
+    let ids = |specs: &[ringlab::figures::cycle_spec::PlotSpec]| -> Vec<&str> {
         specs
             .iter()
             .filter(|s| !s.series.is_empty())

@@ -37,19 +37,13 @@ pub fn viridis(t: f64) -> Color32 {
     Color32::from_rgb(mix(0), mix(1), mix(2))
 }
 
-/// Distinct line colours for series and kept runs.
-pub const PALETTE: [Color32; 8] = [
-    Color32::from_rgb(31, 119, 180),
-    Color32::from_rgb(214, 39, 40),
-    Color32::from_rgb(44, 160, 44),
-    Color32::from_rgb(255, 127, 14),
-    Color32::from_rgb(148, 103, 189),
-    Color32::from_rgb(140, 86, 75),
-    Color32::from_rgb(227, 119, 194),
-    Color32::from_rgb(23, 190, 207),
-];
+/// An egui colour of a figure colour.
+pub fn color32(c: crate::figures::cycle_spec::Rgba) -> Color32 {
+    let [r, g, b, a] = c.0;
+    Color32::from_rgba_unmultiplied(r, g, b, a)
+}
 
-/// The i-th palette colour, cycling.
+/// The i-th palette colour (the figures' palette), cycling.
 pub fn palette(i: usize) -> Color32 {
-    PALETTE[i % PALETTE.len()]
+    color32(crate::figures::cycle_spec::palette(i))
 }

@@ -1,7 +1,8 @@
 //! The cycle plots against crank angle (egui_plot), x axes linked, stroke
 //! labels, a cursor at the timeline's angle; drawn from [`PlotSpec`]s.
 
-use super::plot_spec::{y_range, PlotSpec, STROKES};
+use super::colormap::color32;
+use crate::figures::cycle_spec::{y_range, PlotSpec, STROKES};
 use egui::{Color32, Id, Rect};
 use egui_plot::{FilledArea, Legend, Line, LineStyle, Plot, PlotPoints, VLine};
 use std::collections::BTreeMap;
@@ -59,7 +60,7 @@ pub fn cycle_plots_ui(
                             &[b.lo, b.lo],
                             &[b.hi, b.hi],
                         )
-                        .fill_color(b.color),
+                        .fill_color(color32(b.color)),
                     );
                 }
                 for s in [-180.0, 0.0, 180.0] {
@@ -67,7 +68,7 @@ pub fn cycle_plots_ui(
                 }
                 for s in &spec.series {
                     let mut line = Line::new(s.name.as_str(), PlotPoints::new(s.points.clone()))
-                        .color(s.color);
+                        .color(color32(s.color));
                     if s.dashed {
                         line = line.style(LineStyle::dashed_loose());
                     }

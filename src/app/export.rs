@@ -1,14 +1,14 @@
 //! Export: the cycle CSV, the fields at the current angle, the summary
 //! JSON, the compare table, and each cycle plot as SVG (written from the
-//! plotted series, [`super::svg`]) or PNG (that SVG rasterised at the chosen
+//! plotted series, [`crate::figures::plot_svg`]) or PNG (that SVG rasterised at the chosen
 //! size by [`crate::figures::raster`], resvg with the embedded DejaVu Sans,
 //! so it needs no window and is the same headless). Every file is written atomically
 //! ([`crate::output::write_atomic`]); a failed write says why. On the web
 //! the files are browser downloads and PNG export is absent (resvg is
 //! native-only).
 
-use super::plot_spec::PlotSpec;
 use super::run_result::RunResult;
+use crate::figures::cycle_spec::PlotSpec;
 use crate::model::CycleResult;
 use crate::output::{cycle_csv, fields_csv, summary_json, write_atomic};
 use serde::{Deserialize, Serialize};

@@ -166,7 +166,7 @@ pub fn field_map_ui(
     painter.rect_stroke(plot, 0.0, Stroke::new(1.0, text), egui::StrokeKind::Outside);
     // axes
     let small = FontId::proportional(10.0);
-    for x in super::plot_spec::nice_ticks(x0, x1, 4) {
+    for x in crate::figures::cycle_spec::nice_ticks(x0, x1, 4) {
         let px = sx(x);
         painter.line_segment(
             [
@@ -233,7 +233,7 @@ pub fn field_map_ui(
         painter.rect_filled(r, 0.0, viridis((t0 + t1) as f64 * 0.5));
     }
     painter.rect_stroke(lg, 0.0, Stroke::new(1.0, text), egui::StrokeKind::Outside);
-    for t in super::plot_spec::nice_ticks(lo, hi, 4) {
+    for t in crate::figures::cycle_spec::nice_ticks(lo, hi, 4) {
         let py = lg.bottom() - ((t - lo) / (hi - lo)) as f32 * lg.height();
         painter.text(
             Pos2::new(lg.right() + 3.0, py),

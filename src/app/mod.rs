@@ -25,7 +25,6 @@ pub mod files;
 pub mod job;
 pub mod modes;
 pub mod params_panel;
-pub mod plot_spec;
 pub mod polar;
 pub mod presets;
 pub mod ring3d;
@@ -34,7 +33,6 @@ pub mod runner;
 pub mod schematic;
 pub mod state;
 pub mod status;
-pub mod svg;
 pub mod timeline;
 #[cfg(target_arch = "wasm32")]
 pub mod web;

@@ -9,12 +9,12 @@ use super::fields::{field_map_ui, profile_ui, FieldKind};
 use super::job::{JobKind, RunMsg};
 use super::modes::{compute_modes, ModesData, ModesView};
 use super::params_panel::{with_value, EditorSave, ParamEditor};
-use super::plot_spec::{cycle_specs, PlotSpec, Source};
 use super::presets::{list_presets, PresetEntry};
 use super::ring3d::{Ring3dData, Ring3dView};
 use super::run_result::RunResult;
 use super::runner::Runner;
 use super::timeline::Timeline;
+use crate::figures::cycle_spec::{cycle_specs, PlotSpec, Rgba, Source};
 use crate::model::{CycleResult, Frame, Params};
 use egui::{Color32, RichText, Vec2};
 use serde::{Deserialize, Serialize};
@@ -468,7 +468,7 @@ impl ExplorerApp {
         if let Some(r) = &self.result {
             sources.push(Source {
                 name: "",
-                frames: &r.result.frames,
+                table: &r.result.frames,
                 dashed: false,
                 color: None,
             });
@@ -477,18 +477,18 @@ impl ExplorerApp {
             if let (true, Some(f)) = (k.visible, &k.frames) {
                 sources.push(Source {
                     name: &k.name,
-                    frames: f,
+                    table: f.as_ref(),
                     dashed: true,
-                    color: Some(super::colormap::palette(k.color)),
+                    color: Some(crate::figures::cycle_spec::palette(k.color)),
                 });
             }
         }
         if !self.streaming.is_empty() {
             sources.push(Source {
                 name: "running",
-                frames: &self.streaming,
+                table: &self.streaming,
                 dashed: true,
-                color: Some(Color32::from_gray(120)),
+                color: Some(Rgba::rgb(120, 120, 120)),
             });
         }
         let sigma = self

@@ -1,7 +1,7 @@
 //! The crank-angle timeline: one angle that drives every view, with a
 //! slider, play/pause, playback speed and loop.
 
-use super::plot_spec::STROKES;
+use crate::figures::cycle_spec::STROKES;
 use crate::model::Frame;
 use serde::{Deserialize, Serialize};
 

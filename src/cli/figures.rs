@@ -3,8 +3,10 @@
 //! `--reproduce-seed`, the seed's figures from the shipped presets.
 
 use super::run::write_outputs;
+use crate::figures::cycle_spec::{cycle_specs, CycleTable, Source};
+use crate::figures::plot_svg::plot_svg;
 use crate::figures::raster::svg_to_png;
-use crate::figures::{bar_chart, line_chart, BarGroup, Series};
+use crate::figures::{bar_chart, BarGroup};
 use clap::Args;
 use std::path::{Path, PathBuf};
 
@@ -69,19 +71,6 @@ impl Csv {
             .and_then(|v| v.parse().ok())
             .unwrap_or(f64::NAN)
     }
-
-    fn series(&self, x: &str, y: &str, label: &str) -> Option<Series> {
-        self.col(y)?;
-        let pts: Vec<(f64, f64)> = self
-            .rows
-            .iter()
-            .map(|r| (self.num(r, x), self.num(r, y)))
-            .collect();
-        pts.iter().any(|p| p.1.is_finite()).then(|| Series {
-            label: label.to_string(),
-            points: pts,
-        })
-    }
 }
 
 pub(crate) fn emit(
@@ -95,97 +84,51 @@ pub(crate) fn emit(
     Ok(())
 }
 
+/// A cycle.csv read back as the explorer's cycle table: the same columns
+/// by the same names.
+impl CycleTable for Csv {
+    fn column(&self, name: &str) -> Option<Vec<f64>> {
+        self.col(name)?;
+        Some(self.rows.iter().map(|r| self.num(r, name)).collect())
+    }
+}
+
+/// Size of the cycle figures (px at scale 1).
+const CYCLE_FIGURE_PX: (u32, u32) = (900, 540);
+
+/// The cycle plots of a run directory: the explorer's plots
+/// ([`cycle_specs`]) from its cycle.csv, by the explorer's SVG writer.
 fn run_figures(
     dir: &Path,
     scale: f32,
     files: &mut Vec<(String, String, Vec<u8>)>,
 ) -> anyhow::Result<()> {
     let c = read_csv(&dir.join("cycle.csv"))?;
-    let x = "crank_deg";
-    let range = (-360.0, 360.0);
-    let film: Vec<Series> = [
-        ("h_min_um", "smallest film"),
-        ("h_m_um", "h_m (undeformed ring)"),
-    ]
-    .iter()
-    .filter_map(|(y, l)| c.series(x, y, l))
-    .collect();
-    emit(
-        files,
-        "cycle_film",
-        line_chart(
-            "Film thickness over the cycle",
-            "crank angle (deg, 0 = firing TDC)",
-            "film thickness (µm)",
-            &film,
-            range,
-            &[],
-        ),
-        scale,
-    )?;
-    let fr: Vec<Series> = [
-        ("friction_viscous_N", "viscous"),
-        ("friction_boundary_N", "boundary"),
-        ("friction_total_N", "total"),
-    ]
-    .iter()
-    .filter_map(|(y, l)| c.series(x, y, l))
-    .collect();
-    emit(
-        files,
-        "cycle_friction",
-        line_chart(
-            "Ring friction (positive towards the crankcase)",
-            "crank angle (deg, 0 = firing TDC)",
-            "friction force (N)",
-            &fr,
-            range,
-            &[(0.0, String::new())],
-        ),
-        scale,
-    )?;
-    let pw: Vec<Series> = [
-        ("power_friction_W", "friction power"),
-        ("power_gas_W", "gas power (blow-by)"),
-    ]
-    .iter()
-    .filter_map(|(y, l)| c.series(x, y, l))
-    .collect();
-    emit(
-        files,
-        "cycle_power",
-        line_chart(
-            "Power losses over the cycle",
-            "crank angle (deg, 0 = firing TDC)",
-            "power (W)",
-            &pw,
-            range,
-            &[],
-        ),
-        scale,
-    )?;
-    let pr: Vec<Series> = [
-        ("p_chamber_bar", "chamber"),
-        ("p_topland_bar", "top land P1"),
-        ("p_behind_ring_bar", "behind ring P2"),
-        ("p_second_land_bar", "second land P3"),
-    ]
-    .iter()
-    .filter_map(|(y, l)| c.series(x, y, l))
-    .collect();
-    emit(
-        files,
-        "cycle_pressures",
-        line_chart(
-            "Gas pressures",
-            "crank angle (deg, 0 = firing TDC)",
-            "pressure (bar, absolute)",
-            &pr,
-            range,
-            &[],
-        ),
-        scale,
-    )?;
+    // σ for the λ bands: h_min / λ_min at any step (both columns are the
+    // same film's).
+    let h = c.column("h_min_um").unwrap_or_default();
+    let l = c.column("lambda_min").unwrap_or_default();
+    let sigma_um = h
+        .iter()
+        .zip(&l)
+        .map(|(h, l)| h / l)
+        .find(|s| s.is_finite() && *s > 0.0)
+        .unwrap_or(f64::NAN);
+    let source = Source {
+        name: "",
+        table: &c,
+        dashed: false,
+        color: None,
+    };
+    let (w, h) = CYCLE_FIGURE_PX;
+    for spec in cycle_specs(&[source], sigma_um) {
+        emit(
+            files,
+            &format!("cycle_{}", spec.id),
+            plot_svg(&spec, w, h, None),
+            scale,
+        )?;
+    }
     Ok(())
 }
 

@@ -37,7 +37,7 @@ impl ExplorerApp {
                 if let Some(s) = specs.iter().find(|s| s.id == *id) {
                     files.push((
                         format!("{id}.svg"),
-                        crate::app::svg::plot_svg(s, w, h, Some(angle)).into_bytes(),
+                        crate::figures::plot_svg::plot_svg(s, w, h, Some(angle)).into_bytes(),
                     ));
                 }
             }
@@ -51,7 +51,7 @@ impl ExplorerApp {
             #[cfg(not(target_arch = "wasm32"))]
             ExportAction::Png(id) => {
                 if let Some(s) = specs.iter().find(|s| s.id == *id) {
-                    let svg = crate::app::svg::plot_svg(s, w, h, Some(angle));
+                    let svg = crate::figures::plot_svg::plot_svg(s, w, h, Some(angle));
                     match crate::figures::raster::svg_to_png(&svg, 1.0) {
                         Ok(png) => files.push((format!("{id}.png"), png)),
                         Err(e) => return self.say(format!("{id}.png: {e}"), true),
@@ -79,7 +79,7 @@ impl ExplorerApp {
                 for s in &specs {
                     files.push((
                         format!("{}.svg", s.id),
-                        crate::app::svg::plot_svg(s, w, h, Some(angle)).into_bytes(),
+                        crate::figures::plot_svg::plot_svg(s, w, h, Some(angle)).into_bytes(),
                     ));
                 }
             }

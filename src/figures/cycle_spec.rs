@@ -1,11 +1,72 @@
 //! What a cycle plot shows, as data: its series (in the axis units), bands
-//! and labels. The egui view ([`super::cycle_plots`]) and the SVG writer
-//! ([`super::svg`]) both draw from the same [`PlotSpec`], so an exported
-//! figure is exactly what is on screen.
+//! and labels, built once from a run's cycle table. The explorer draws the
+//! specs with egui_plot and exports them, and `ringlab figures` writes
+//! them, both through the one SVG writer ([`super::plot_svg`]); the table
+//! is the run's frames in the explorer and its `cycle.csv` on the command
+//! line, read by the same column names (`output::columns`), so the two
+//! cannot draw different plots.
 
-use super::colormap::palette;
 use crate::model::Frame;
-use egui::Color32;
+use crate::output::columns::COLUMNS;
+
+/// A colour, red, green, blue and alpha (not premultiplied).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Rgba(pub [u8; 4]);
+
+impl Rgba {
+    /// An opaque colour.
+    pub const fn rgb(r: u8, g: u8, b: u8) -> Self {
+        Self([r, g, b, 255])
+    }
+
+    /// The colour with its opacity scaled by `f` (0 … 1).
+    pub fn faded(self, f: f32) -> Self {
+        let [r, g, b, a] = self.0;
+        Self([r, g, b, (f32::from(a) * f.clamp(0.0, 1.0)).round() as u8])
+    }
+
+    /// `#rrggbb`.
+    pub fn hex(self) -> String {
+        let [r, g, b, _] = self.0;
+        format!("#{r:02x}{g:02x}{b:02x}")
+    }
+
+    /// Opacity, 0 … 1.
+    pub fn opacity(self) -> f64 {
+        f64::from(self.0[3]) / 255.0
+    }
+}
+
+/// Distinct line colours for series and kept runs.
+pub const PALETTE: [Rgba; 8] = [
+    Rgba::rgb(31, 119, 180),
+    Rgba::rgb(214, 39, 40),
+    Rgba::rgb(44, 160, 44),
+    Rgba::rgb(255, 127, 14),
+    Rgba::rgb(148, 103, 189),
+    Rgba::rgb(140, 86, 75),
+    Rgba::rgb(227, 119, 194),
+    Rgba::rgb(23, 190, 207),
+];
+
+/// The i-th palette colour, cycling.
+pub fn palette(i: usize) -> Rgba {
+    PALETTE[i % PALETTE.len()]
+}
+
+/// A cycle table: one value per crank step for each column of
+/// `output::columns`, by its name (with its unit).
+pub trait CycleTable {
+    /// The column, if the table has it.
+    fn column(&self, name: &str) -> Option<Vec<f64>>;
+}
+
+impl CycleTable for Vec<Frame> {
+    fn column(&self, name: &str) -> Option<Vec<f64>> {
+        let c = COLUMNS.iter().find(|c| c.name == name)?;
+        Some(self.iter().map(c.get).collect())
+    }
+}
 
 /// One line of a plot.
 #[derive(Debug, Clone, PartialEq)]
@@ -13,7 +74,7 @@ pub struct Series {
     /// Legend name.
     pub name: String,
     /// Line colour.
-    pub color: Color32,
+    pub color: Rgba,
     /// Points (x, y) in the axis units; non-finite y breaks the line.
     pub points: Vec<[f64; 2]>,
     /// Dashed (kept runs, streaming cycle).
@@ -30,7 +91,7 @@ pub struct Band {
     /// Upper y.
     pub hi: f64,
     /// Fill colour (with alpha).
-    pub color: Color32,
+    pub color: Rgba,
 }
 
 /// One plot of the cycle view.
@@ -66,16 +127,21 @@ pub const STROKES: [(f64, f64, &str); 4] = [
 pub struct Source<'a> {
     /// Prefix of the legend names ("" for the current run).
     pub name: &'a str,
-    /// Frames.
-    pub frames: &'a [Frame],
+    /// Its cycle table (frames, or a cycle.csv read back).
+    pub table: &'a dyn CycleTable,
     /// Dashed lines.
     pub dashed: bool,
     /// One colour for all its lines (kept runs), or None for per-quantity.
-    pub color: Option<Color32>,
+    pub color: Option<Rgba>,
 }
 
-fn series(src: &Source<'_>, what: &str, idx: usize, get: impl Fn(&Frame) -> f64) -> Option<Series> {
-    let points: Vec<[f64; 2]> = src.frames.iter().map(|f| [f.crank_deg, get(f)]).collect();
+/// The series `what` of a source: column `column` of its table times
+/// `scale` against the crank angle (None where the table lacks it or it
+/// has no finite value).
+fn series(src: &Source<'_>, what: &str, idx: usize, column: &str, scale: f64) -> Option<Series> {
+    let x = src.table.column("crank_deg")?;
+    let y = src.table.column(column)?;
+    let points: Vec<[f64; 2]> = x.iter().zip(&y).map(|(&a, &b)| [a, b * scale]).collect();
     // Overlays (kept runs, the streaming cycle) show only the main line of
     // each plot, so the components of the current run stay readable.
     if src.color.is_some() && idx > 0 {
@@ -91,7 +157,7 @@ fn series(src: &Source<'_>, what: &str, idx: usize, get: impl Fn(&Frame) -> f64)
     };
     let color = match src.color {
         Some(c) if idx == 0 => c,
-        Some(c) => c.gamma_multiply(0.55 + 0.15 * idx as f32),
+        Some(c) => c.faded(0.55 + 0.15 * idx as f32),
         None => palette(idx),
     };
     Some(Series {
@@ -117,13 +183,13 @@ pub fn cycle_specs(sources: &[Source<'_>], sigma_um: f64) -> Vec<PlotSpec> {
             name: "boundary λ < 1".into(),
             lo: 0.0,
             hi: sigma_um,
-            color: Color32::from_rgba_unmultiplied(220, 60, 60, 50),
+            color: Rgba([220, 60, 60, 50]),
         });
         film.bands.push(Band {
             name: "mixed 1 < λ < 3".into(),
             lo: sigma_um,
             hi: 3.0 * sigma_um,
-            color: Color32::from_rgba_unmultiplied(240, 180, 40, 50),
+            color: Rgba([240, 180, 40, 50]),
         });
     }
     let mut friction = PlotSpec {
@@ -167,45 +233,44 @@ pub fn cycle_specs(sources: &[Source<'_>], sigma_um: f64) -> Vec<PlotSpec> {
         bands: Vec::new(),
     };
     for src in sources {
-        film.series
-            .extend(series(src, "h_min", 0, |f| f.h_min_m * 1e6));
+        film.series.extend(series(src, "h_min", 0, "h_min_um", 1.0));
         friction
             .series
-            .extend(series(src, "total", 0, |f| f.friction_total_n));
+            .extend(series(src, "total", 0, "friction_total_N", 1.0));
         friction
             .series
-            .extend(series(src, "viscous", 1, |f| f.friction_viscous_n));
+            .extend(series(src, "viscous", 1, "friction_viscous_N", 1.0));
         friction
             .series
-            .extend(series(src, "boundary", 2, |f| f.friction_boundary_n));
+            .extend(series(src, "boundary", 2, "friction_boundary_N", 1.0));
         power
             .series
-            .extend(series(src, "total", 0, |f| f.power_friction_w));
+            .extend(series(src, "total", 0, "power_friction_W", 1.0));
         power
             .series
-            .extend(series(src, "viscous", 1, |f| f.power_viscous_w));
+            .extend(series(src, "viscous", 1, "power_viscous_W", 1.0));
         power
             .series
-            .extend(series(src, "boundary", 2, |f| f.power_boundary_w));
+            .extend(series(src, "boundary", 2, "power_boundary_W", 1.0));
         pressure
             .series
-            .extend(series(src, "chamber", 0, |f| f.p_chamber_pa / 1e5));
+            .extend(series(src, "chamber", 0, "p_chamber_bar", 1.0));
         pressure
             .series
-            .extend(series(src, "top land", 1, |f| f.p_topland_pa / 1e5));
+            .extend(series(src, "top land", 1, "p_topland_bar", 1.0));
         pressure
             .series
-            .extend(series(src, "behind ring", 2, |f| f.p_behind_ring_pa / 1e5));
+            .extend(series(src, "behind ring", 2, "p_behind_ring_bar", 1.0));
         pressure
             .series
-            .extend(series(src, "second land", 3, |f| f.p_second_land_pa / 1e5));
+            .extend(series(src, "second land", 3, "p_second_land_bar", 1.0));
         gas.series
-            .extend(series(src, "gas power", 0, |f| f.power_gas_w));
+            .extend(series(src, "gas power", 0, "power_gas_W", 1.0));
         gas.series
-            .extend(series(src, "blow-by", 1, |f| f.mdot_kg_s[4] * 1e6));
-        strain.series.extend(series(src, "strain energy", 0, |f| {
-            f.ring_strain_energy_j * 1e3
-        }));
+            .extend(series(src, "blow-by", 1, "mdot_second_ring_gap_kg_s", 1e6));
+        strain
+            .series
+            .extend(series(src, "strain energy", 0, "ring_strain_energy_J", 1e3));
     }
     pressure.title = if pressure.series.len() > 1 {
         "Gas pressures".into()

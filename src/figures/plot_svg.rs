@@ -1,13 +1,13 @@
-//! SVG figures written from the plotted series ([`PlotSpec`]): axes with
-//! their units, ticks, grid, the λ bands, stroke labels, legend and the
-//! cursor. Written by hand (no dependency): it is plain text.
+//! The one SVG writer of the cycle plots ([`PlotSpec`]), for the explorer's
+//! export and `ringlab figures` alike: axes with their units, ticks, grid,
+//! the λ bands, stroke labels, legend and the cursor. Written by hand (no
+//! dependency): it is plain text.
 
-use super::plot_spec::{nice_ticks, y_range, PlotSpec, STROKES};
-use egui::Color32;
+use super::cycle_spec::{nice_ticks, y_range, PlotSpec, Rgba, STROKES};
 use std::fmt::Write as _;
 
-fn rgb(c: Color32) -> String {
-    format!("#{:02x}{:02x}{:02x}", c.r(), c.g(), c.b())
+fn rgb(c: Rgba) -> String {
+    c.hex()
 }
 
 fn esc(s: &str) -> String {
@@ -60,7 +60,7 @@ pub fn plot_svg(spec: &PlotSpec, width: u32, height: u32, cursor_deg: Option<f64
                 fmt(ya),
                 fmt(yb - ya),
                 rgb(b.color),
-                b.color.a() as f64 / 255.0 * 2.0,
+                b.color.opacity() * 2.0,
                 esc(&b.name)
             );
         }
