@@ -412,3 +412,27 @@ fn every_registry_key_has_a_field_in_the_panel() {
     }
     assert!(missing.is_empty(), "no field for {missing:?}");
 }
+
+/// The cycle plots are built once per result (not every frame) and
+/// rebuilt when what they show changes.
+#[test]
+fn plot_specs_are_cached_per_result() {
+    let mut h = window(coarse_app());
+    h.run_steps(2);
+    h.get_by_label("Run").click();
+    h.run_steps(1);
+    wait_for_run(&mut h);
+    let a = h.state().plot_specs();
+    h.run_steps(3);
+    let b = h.state().plot_specs();
+    assert!(
+        std::sync::Arc::ptr_eq(&a, &b),
+        "the same result: the same specs"
+    );
+    assert!(a.iter().any(|s| !s.series.is_empty()));
+    h.get_by_label("Run").click();
+    h.run_steps(1);
+    wait_for_run(&mut h);
+    let c = h.state().plot_specs();
+    assert!(!std::sync::Arc::ptr_eq(&a, &c), "a new result: new specs");
+}

@@ -133,8 +133,40 @@ pub struct ExplorerApp {
     seen_revision: u64,
     changed_at: Option<f64>,
     modes_cache: Option<(u64, Result<ModesData, String>)>,
+    /// The cycle plots of the last frame and what they were built from.
+    plot_cache: std::cell::RefCell<Option<(PlotKey, Arc<Vec<PlotSpec>>)>>,
     /// Start a run on the first frame (the desktop app; not the tests).
     pub run_on_start: bool,
+}
+
+/// What the cycle plots are built from (see [`ExplorerApp::plot_specs`]).
+/// The result and the kept runs are held, and compared by identity: held,
+/// their memory cannot be reused by a later result.
+#[derive(Clone)]
+struct PlotKey {
+    result: Option<Arc<RunResult>>,
+    kept: Vec<(Arc<Vec<Frame>>, usize, String)>,
+    streaming: usize,
+    sigma_bits: u64,
+}
+
+impl PartialEq for PlotKey {
+    fn eq(&self, o: &Self) -> bool {
+        let same_result = match (&self.result, &o.result) {
+            (Some(a), Some(b)) => Arc::ptr_eq(a, b),
+            (None, None) => true,
+            _ => false,
+        };
+        same_result
+            && self.streaming == o.streaming
+            && self.sigma_bits == o.sigma_bits
+            && self.kept.len() == o.kept.len()
+            && self
+                .kept
+                .iter()
+                .zip(&o.kept)
+                .all(|(a, b)| Arc::ptr_eq(&a.0, &b.0) && a.1 == b.1 && a.2 == b.2)
+    }
 }
 
 impl Default for ExplorerApp {
@@ -187,6 +219,7 @@ impl ExplorerApp {
             seen_revision: 0,
             changed_at: None,
             modes_cache: None,
+            plot_cache: Default::default(),
             run_on_start: false,
         }
     }
@@ -462,8 +495,42 @@ impl ExplorerApp {
         }
     }
 
-    /// The cycle plots' specs (current result, kept runs, streaming cycle).
-    pub fn plot_specs(&self) -> Vec<PlotSpec> {
+    /// The cycle plots' specs (current result, kept runs, streaming cycle),
+    /// built once for what they show and reused by every frame until it
+    /// changes (a new result, a kept run shown or hidden, a streamed step).
+    pub fn plot_specs(&self) -> Arc<Vec<PlotSpec>> {
+        let key = self.plot_key();
+        let mut cache = self.plot_cache.borrow_mut();
+        if let Some((k, specs)) = cache.as_ref() {
+            if *k == key {
+                return specs.clone();
+            }
+        }
+        let specs = Arc::new(self.build_plot_specs());
+        *cache = Some((key, specs.clone()));
+        specs
+    }
+
+    fn plot_key(&self) -> PlotKey {
+        PlotKey {
+            result: self.result.clone(),
+            kept: self
+                .compare
+                .kept
+                .iter()
+                .filter(|k| k.visible)
+                .filter_map(|k| {
+                    k.frames
+                        .as_ref()
+                        .map(|f| (f.clone(), k.color, k.name.clone()))
+                })
+                .collect(),
+            streaming: self.streaming.len(),
+            sigma_bits: self.editor.params().map_or(0, |p| p.sigma_m.to_bits()),
+        }
+    }
+
+    fn build_plot_specs(&self) -> Vec<PlotSpec> {
         let mut sources = Vec::new();
         if let Some(r) = &self.result {
             sources.push(Source {

@@ -76,7 +76,7 @@ impl ExplorerApp {
                 if let Some(t) = export::fields_at_text(&run, angle) {
                     files.push((export::fields_name(angle), t.into_bytes()));
                 }
-                for s in &specs {
+                for s in specs.iter() {
                     files.push((
                         format!("{}.svg", s.id),
                         crate::figures::plot_svg::plot_svg(s, w, h, Some(angle)).into_bytes(),
