@@ -436,14 +436,6 @@ impl ParamEditor {
                     all_keys.push(k.clone());
                 }
             }
-            for k in keys::KEYS
-                .iter()
-                .filter(|k| k.section == *section && k.optional.is_some())
-            {
-                if !all_keys.iter().any(|a| a == k.name) {
-                    all_keys.push(k.name.to_string());
-                }
-            }
             let has_error = all_keys.iter().any(|k| {
                 let key = format!("{section}.{k}");
                 self.parse_errors.contains_key(&key) || err_key.as_deref() == Some(key.as_str())
@@ -465,7 +457,7 @@ impl ParamEditor {
                                 .then(|| err_msg.clone())
                                 .flatten()
                         });
-                        self.field_ui(ui, &key, k, value, msg);
+                        self.field_ui(ui, &key, value, msg);
                     }
                 });
         }
@@ -475,11 +467,9 @@ impl ParamEditor {
         &mut self,
         ui: &mut egui::Ui,
         key: &str,
-        field: &str,
         value: Option<toml::Value>,
         msg: Option<String>,
     ) {
-        let _ = field;
         let (label, unit, tip) = doc(key);
         let tip = format!("{tip}\nkey: {key}");
         let bad = msg.is_some();
