@@ -28,6 +28,13 @@ fn lines_of(svg: &str) -> (Vec<String>, Vec<String>) {
     (paths, texts)
 }
 
+/// The numbers of an SVG path's data.
+fn numbers(d: &str) -> Vec<f64> {
+    d.split(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-'))
+        .filter_map(|v| v.parse().ok())
+        .collect()
+}
+
 #[test]
 fn explorer_and_command_line_draw_the_same_cycle_plots() {
     let preset = concat!(
@@ -86,14 +93,7 @@ fn explorer_and_command_line_draw_the_same_cycle_plots() {
             // cycle.csv keeps 10 significant figures: the same pixels to
             // the SVG's 0.01 px, but a coordinate on a rounding edge may
             // differ in its last digit.
-            let na: Vec<f64> = a
-                .split(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-'))
-                .filter_map(|v| v.parse().ok())
-                .collect();
-            let nb: Vec<f64> = b
-                .split(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-'))
-                .filter_map(|v| v.parse().ok())
-                .collect();
+            let (na, nb) = (numbers(a), numbers(b));
             assert_eq!(na.len(), nb.len(), "{}: points", spec.id);
             let worst = na
                 .iter()
