@@ -168,6 +168,45 @@ fn series(src: &Source<'_>, what: &str, idx: usize, column: &str, scale: f64) ->
     })
 }
 
+/// The cycle plots, in display order.
+#[derive(Debug, Clone, Copy)]
+enum Plot {
+    Film,
+    Friction,
+    Power,
+    Pressure,
+    Gas,
+    Strain,
+}
+
+/// Every line of the cycle plots: its plot, legend name, place among the
+/// plot's lines (0: the main line, the one kept runs show), cycle-table
+/// column and the factor from the column's unit to the axis unit.
+const LINES: &[(Plot, &str, usize, &str, f64)] = &[
+    (Plot::Film, "h_min", 0, "h_min_um", 1.0),
+    (Plot::Friction, "total", 0, "friction_total_N", 1.0),
+    (Plot::Friction, "viscous", 1, "friction_viscous_N", 1.0),
+    (Plot::Friction, "boundary", 2, "friction_boundary_N", 1.0),
+    (Plot::Power, "total", 0, "power_friction_W", 1.0),
+    (Plot::Power, "viscous", 1, "power_viscous_W", 1.0),
+    (Plot::Power, "boundary", 2, "power_boundary_W", 1.0),
+    (Plot::Pressure, "chamber", 0, "p_chamber_bar", 1.0),
+    (Plot::Pressure, "top land", 1, "p_topland_bar", 1.0),
+    (Plot::Pressure, "behind ring", 2, "p_behind_ring_bar", 1.0),
+    (Plot::Pressure, "second land", 3, "p_second_land_bar", 1.0),
+    (Plot::Gas, "gas power", 0, "power_gas_W", 1.0),
+    // kg/s → mg/s.
+    (Plot::Gas, "blow-by", 1, "mdot_second_ring_gap_kg_s", 1e6),
+    // J → mJ.
+    (
+        Plot::Strain,
+        "strain energy",
+        0,
+        "ring_strain_energy_J",
+        1e3,
+    ),
+];
+
 /// The cycle plots for the given sources; `sigma_um` sets the λ bands.
 pub fn cycle_specs(sources: &[Source<'_>], sigma_um: f64) -> Vec<PlotSpec> {
     let mut film = PlotSpec {
@@ -233,44 +272,17 @@ pub fn cycle_specs(sources: &[Source<'_>], sigma_um: f64) -> Vec<PlotSpec> {
         bands: Vec::new(),
     };
     for src in sources {
-        film.series.extend(series(src, "h_min", 0, "h_min_um", 1.0));
-        friction
-            .series
-            .extend(series(src, "total", 0, "friction_total_N", 1.0));
-        friction
-            .series
-            .extend(series(src, "viscous", 1, "friction_viscous_N", 1.0));
-        friction
-            .series
-            .extend(series(src, "boundary", 2, "friction_boundary_N", 1.0));
-        power
-            .series
-            .extend(series(src, "total", 0, "power_friction_W", 1.0));
-        power
-            .series
-            .extend(series(src, "viscous", 1, "power_viscous_W", 1.0));
-        power
-            .series
-            .extend(series(src, "boundary", 2, "power_boundary_W", 1.0));
-        pressure
-            .series
-            .extend(series(src, "chamber", 0, "p_chamber_bar", 1.0));
-        pressure
-            .series
-            .extend(series(src, "top land", 1, "p_topland_bar", 1.0));
-        pressure
-            .series
-            .extend(series(src, "behind ring", 2, "p_behind_ring_bar", 1.0));
-        pressure
-            .series
-            .extend(series(src, "second land", 3, "p_second_land_bar", 1.0));
-        gas.series
-            .extend(series(src, "gas power", 0, "power_gas_W", 1.0));
-        gas.series
-            .extend(series(src, "blow-by", 1, "mdot_second_ring_gap_kg_s", 1e6));
-        strain
-            .series
-            .extend(series(src, "strain energy", 0, "ring_strain_energy_J", 1e3));
+        for &(plot, what, idx, column, scale) in LINES {
+            let spec = match plot {
+                Plot::Film => &mut film,
+                Plot::Friction => &mut friction,
+                Plot::Power => &mut power,
+                Plot::Pressure => &mut pressure,
+                Plot::Gas => &mut gas,
+                Plot::Strain => &mut strain,
+            };
+            spec.series.extend(series(src, what, idx, column, scale));
+        }
     }
     pressure.title = if pressure.series.len() > 1 {
         "Gas pressures".into()
