@@ -1,0 +1,378 @@
+//! The coupled step: the films at every station and the ring's deflection
+//! and mean clearance, solved together (see the module doc of
+//! [`super`]).
+
+use super::stations::{foundation_stiffness, group_same_states, offset_of, solve_stations};
+use super::*;
+
+impl FlexibleRing {
+    /// One coupled step of length `ctx.dt_s`.
+    pub(super) fn step_once(
+        &mut self,
+        ctx: &StepContext,
+        bc: &Boundary,
+        frame: &mut Frame,
+    ) -> Result<(), SolveError> {
+        // The bore where the ring is now (z = s, dz/dt = ds/dt = −U).
+        self.set_position(
+            ctx.displacement_m,
+            -ctx.sliding_m_s,
+            ctx.elastic_pressure_pa * self.rc.b_m,
+        );
+        // The bore's tightest point must start with a film too.
+        let tightest = self.bore_gap.iter().copied().fold(0.0, f64::min);
+        if self.history.h1.is_none() {
+            self.history.push(START_CLEARANCE_M - tightest, ctx.dt_s);
+        }
+        let dt = ctx.dt_s;
+        let rates = self.history.rates(dt);
+        let applied = self
+            .rc
+            .applied_n_per_m(ctx.elastic_pressure_pa, bc.p_back_pa);
+        let mut h = self.history.predict().unwrap_or(START_CLEARANCE_M);
+        self.modal
+            .radial_displacement_into(&self.state, &mut self.work.u_old)
+            .map_err(SolveError::Ring)?;
+        self.modal
+            .radial_velocity_into(&self.state, &mut self.work.udot_old)
+            .map_err(SolveError::Ring)?;
+        self.modal
+            .radial_acceleration_into(&self.state, &mut self.work.uddot_old)
+            .map_err(SolveError::Ring)?;
+        // Predict the deflection from the ring's velocity (first-order
+        // extrapolation): fewer coupling iterations than starting from u_old.
+        let n = self.work.u.len();
+        for j in 0..n {
+            self.work.u[j] = self.work.u_old[j] + dt * self.work.udot_old[j];
+        }
+        // Start from a clearance that leaves a film at the tightest station.
+        let ubar0 = self.mean(&self.work.u);
+        h = h.max(1e-8 - offset_of(&self.bore_gap, &self.work.u, ubar0));
+        let mut prev_total = f64::NAN;
+        // Bracket of the smallest clearance c_min = h + offset: the global
+        // residual rises with h (a thicker film carries less), so an
+        // iterate with r < 0 is below the root and one with r > 0 above.
+        // Newton steps that leave the bracket are replaced by its
+        // geometric midpoint (a scalar Newton iteration on this residual
+        // can otherwise fall into a two-cycle between a high spot's stiff
+        // film and the soft films elsewhere). While the ring's shape still
+        // moves (deflection change above BRACKET_RESET), the bracket is
+        // forgotten: it belongs to a different shape.
+        let mut bracket: (Option<f64>, Option<f64>) = (None, None);
+        let mut du_prev = f64::INFINITY;
+        // The last iterate whose films all solved: its h (its u in u_good).
+        let mut last_good: Option<f64> = None;
+        // Step length of the coupled Newton update: halved after an iterate
+        // whose film had no finite pressure, regained after a good one.
+        let mut damp: f64 = 1.0;
+        let mut converged = false;
+        let mut full_rheology = false;
+        let mut iterations = 0;
+        // Why the last iterate was not accepted: a film failure's message,
+        // or the residuals (formatted only should the step fail).
+        let mut last_film_failure: Option<String> = None;
+        let mut last_residuals = (f64::NAN, f64::NAN, f64::NAN);
+        // ∂u̇/∂u of Newmark's velocity update: the same for every station.
+        let dudot_du = self.modal.newmark_velocity(dt, 0.0, 0.0, 0.0, 0.0).1;
+        for it in 1..=MAX_COUPLING_ITERATIONS {
+            iterations = it;
+            let ubar = self.mean(&self.work.u);
+            for j in 0..n {
+                self.work.udot[j] = self
+                    .modal
+                    .newmark_velocity(
+                        dt,
+                        self.work.u[j],
+                        self.work.u_old[j],
+                        self.work.udot_old[j],
+                        self.work.uddot_old[j],
+                    )
+                    .0;
+            }
+            let udotbar = self.mean(&self.work.udot);
+            let lagged = it <= 8 && !full_rheology;
+            self.work.states.clear();
+            for j in 0..n {
+                let c = (h - (self.work.u[j] - ubar) + self.bore_gap[j]).max(CLEARANCE_FLOOR_M);
+                self.work.states.push(StationState {
+                    clearance_m: c,
+                    squeeze_m_s: rates.velocity(h) - (self.work.udot[j] - udotbar) + self.bore_rate[j],
+                    dsqueeze_dclearance_1_s: dudot_du,
+                    sliding_m_s: ctx.sliding_m_s,
+                    p_top_pa: bc.p_top_pa,
+                    p_bot_pa: bc.p_bot_pa,
+                    p_cav_pa: self.rc.p_cav,
+                    rheology: ctx.rheology,
+                    piezo: self.rc.piezo,
+                    // Lagged rheology (one Newton update per coupling
+                    // iteration); converged at every evaluation once the
+                    // coupling has converged, or should it linger (an
+                    // active-set flip-flop between lagged iterations).
+                    rheology_iterations: if lagged { 1 } else { 0 },
+                });
+            }
+            group_same_states(&self.work.states, dt, &mut self.work.rep);
+            match solve_stations(
+                &mut self.stations,
+                &self.work.states,
+                &self.work.rep,
+                &mut self.work.loads,
+                &mut self.work.solve_cost_s,
+            ) {
+                Ok(()) => {}
+                Err(e) if e.is_unbounded_pressure() => {
+                    // Some station's film has no finite pressure at this
+                    // iterate: back off towards the last good iterate (or
+                    // open the film) and try again.
+                    damp = (0.5 * damp).max(1.0 / 64.0);
+                    last_film_failure = Some(e.to_string());
+                    if lagged {
+                        // A lagged rheology update may fail where the
+                        // converged one would not: converge it from now on.
+                        full_rheology = true;
+                    } else if self.rigid || du_prev < BRACKET_RESET {
+                        // With the rheology converged, a film with no finite
+                        // pressure is a film closed beyond the one that
+                        // carries the load (the piezo-viscous pole): this
+                        // smallest clearance is below the root.
+                        let offset = offset_of(&self.bore_gap, &self.work.u, ubar);
+                        let c_fail = (h + offset).max(CLEARANCE_FLOOR_M);
+                        if bracket.0.is_none_or(|lo| c_fail > lo) {
+                            bracket.0 = Some(c_fail);
+                        }
+                        if let (Some(lo), Some(hi)) = bracket {
+                            if lo < hi {
+                                h = (lo * hi).sqrt() - offset;
+                                continue;
+                            }
+                        }
+                    }
+                    match last_good {
+                        Some(h_ok) => {
+                            h = 0.5 * (h + h_ok);
+                            for j in 0..n {
+                                self.work.u[j] = 0.5 * (self.work.u[j] + self.work.u_good[j]);
+                            }
+                        }
+                        None => h += 0.5 * h.max(1e-8),
+                    }
+                    continue;
+                }
+                Err(cause) => {
+                    return Err(SolveError::Film {
+                        crank_deg: ctx.crank_deg,
+                        cause,
+                    })
+                }
+            }
+            last_good = Some(h);
+            self.work.u_good.copy_from_slice(&self.work.u);
+            damp = (2.0 * damp).min(1.0);
+            let mut r = 0.0;
+            let mut dr = 0.0;
+            let mut total = 0.0;
+            let mut settled = true;
+            for j in 0..n {
+                let l = &self.work.loads[j];
+                let w = l.w_hydro + l.w_asperity;
+                self.work.k[j] = foundation_stiffness(-(l.dw_hydro + l.dw_asperity), self.k_cap);
+                r += self.trib[j] * (applied + self.elastic_extra[j] - w);
+                dr += self.trib[j] * self.work.k[j];
+                total += self.trib[j] * w;
+                settled &= l.film.rheology_change < 1e-6;
+            }
+            r += self.rc.m_per_len * self.total_len * rates.acceleration(h);
+            dr += self.rc.m_per_len * self.total_len * rates.c;
+            let scale = self.total_len * applied.abs().max(total / self.total_len);
+            let dh = if dr > 0.0 { -r / dr } else { 0.0 };
+            // Keep the smallest clearance positive: it may shrink at most 5×
+            // (or grow 5×) in one iteration.
+            let offset = offset_of(&self.bore_gap, &self.work.u, ubar);
+            let c_min = (h + offset).max(CLEARANCE_FLOOR_M);
+            // Only an evaluation with converged rheology bounds the root: a
+            // lagged piezo-viscous update can overshoot the load by orders
+            // of magnitude near a high spot and would poison the bracket.
+            if settled {
+                if self.rigid || du_prev < BRACKET_RESET {
+                    if r < 0.0 {
+                        bracket.0 = Some(c_min);
+                    } else {
+                        bracket.1 = Some(c_min);
+                    }
+                } else {
+                    bracket = (None, None);
+                }
+            }
+            let mut h_new = (h + dh).max(0.2 * c_min - offset).min(5.0 * c_min - offset);
+            if let (Some(lo), Some(hi)) = bracket {
+                let c_new = h_new + offset;
+                if !(c_new > lo && c_new < hi) {
+                    h_new = (lo * hi).sqrt() - offset;
+                }
+            }
+            for j in 0..n {
+                let f = applied + self.elastic_extra[j]
+                    - self.work.loads[j].w_hydro
+                    - self.work.loads[j].w_asperity;
+                self.work.load[j] = f + self.work.k[j] * (h_new - h) + self.work.k[j] * self.work.u[j];
+            }
+            if self.rigid {
+                self.work.u_new.iter_mut().for_each(|v| *v = 0.0);
+            } else {
+                self.modal
+                    .step_into(
+                        &self.state,
+                        dt,
+                        &self.work.load,
+                        &self.work.k,
+                        &self.work.zeros,
+                        &mut self.work.ws,
+                        &mut self.work.next,
+                    )
+                    .map_err(SolveError::Ring)?;
+                self.modal
+                    .radial_displacement_into(&self.work.next, &mut self.work.u_new)
+                    .map_err(SolveError::Ring)?;
+            }
+            // Convergence of the deflection Δ = −(u − ū): the mean ū is
+            // carried by h_m and does not reach the film.
+            let ubar_new = self.mean(&self.work.u_new);
+            let dmax = self
+                .work
+                .u_new
+                .iter()
+                .map(|v| (v - ubar_new).abs())
+                .fold(0.0, f64::max);
+            let du = self
+                .work
+                .u_new
+                .iter()
+                .zip(&self.work.u)
+                .map(|(a, b)| ((a - ubar_new) - (b - ubar)).abs())
+                .fold(0.0, f64::max);
+            let du_rel = du / dmax.max(0.01 * h);
+            du_prev = du_rel;
+            let dl_rel = ((total - prev_total) / total).abs();
+            // The joint iteration converges linearly; the global balance is
+            // held to a tenth of the coupling tolerance (or the preset's
+            // balance tolerance, if looser).
+            let mut balanced = r.abs() <= self.rc.tol.max(0.1 * COUPLING_TOL) * scale;
+            // A bracket shrunk to round-off with the residual still above
+            // the tolerance: the load jumps at the root (a cavitation
+            // active-set flip, a lagged rheology settling differently on
+            // either side), so no clearance balances it better. Accepted
+            // when the jump is below JUMP_TOL of the load.
+            if let (Some(lo), Some(hi)) = bracket {
+                if hi - lo <= 1e-9 * hi && r.abs() <= JUMP_TOL * scale {
+                    balanced = true;
+                }
+            }
+            last_film_failure = None;
+            last_residuals = (r.abs() / scale, dl_rel, du_rel);
+            let coupled = balanced && du_rel < COUPLING_TOL && dl_rel < COUPLING_TOL;
+            if coupled && settled {
+                converged = true;
+                break;
+            }
+            // Coupled but the lagged rheology still moving: converge it at
+            // the next evaluation instead of one update per iteration.
+            full_rheology |= coupled;
+            prev_total = total;
+            // Under-relax when the update would close any station's film by
+            // more than 5× in one iteration (a violent first step, say).
+            let ubar_cur = ubar;
+            let mut alpha: f64 = damp;
+            for j in 0..n {
+                let c_now = h - (self.work.u[j] - ubar_cur) + self.bore_gap[j];
+                let c_next = h_new - (self.work.u_new[j] - ubar_new) + self.bore_gap[j];
+                if c_next < 0.2 * c_now {
+                    alpha = alpha.min(0.8 * c_now / (c_now - c_next));
+                }
+            }
+            h += alpha * (h_new - h);
+            for j in 0..n {
+                self.work.u[j] += alpha * (self.work.u_new[j] - self.work.u[j]);
+            }
+        }
+        if !converged {
+            // Out of load capacity: the balance's root lies where the
+            // film has no finite pressure (bracket collapsed onto a film
+            // failure, or film failures to the end), with the load short.
+            let collapsed = matches!(bracket, (Some(lo), Some(hi)) if hi - lo <= 1e-6 * hi);
+            if last_film_failure.is_some() || (collapsed && last_residuals.0 > JUMP_TOL) {
+                let ubar = self.mean(&self.work.u);
+                let (j_tight, c_tight) = (0..n)
+                    .map(|j| (j, h - (self.work.u[j] - ubar) + self.bore_gap[j]))
+                    .fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
+                return Err(SolveError::LoadCapacity {
+                    crank_deg: ctx.crank_deg,
+                    theta_deg: self.theta[j_tight].to_degrees(),
+                    film_um: c_tight.max(0.0) * 1e6,
+                    unbalanced: last_film_failure.is_none().then_some(last_residuals.0),
+                });
+            }
+            return Err(SolveError::Coupling {
+                crank_deg: ctx.crank_deg,
+                reason: match last_film_failure {
+                    Some(e) => format!(
+                        "after {iterations} iterations: a station's film pressure had no finite solution ({e})"
+                    ),
+                    None => format!(
+                        "after {iterations} iterations: balance residual {:.2e} of the load, load change {:.2e}, deflection change {:.2e}",
+                        last_residuals.0, last_residuals.1, last_residuals.2
+                    ),
+                },
+            });
+        }
+        // Accept: the loads were evaluated at (h, u); the ring state from them.
+        if !self.rigid {
+            std::mem::swap(&mut self.state, &mut self.work.next);
+        }
+        self.history.push(h, dt);
+        let ubar = self.mean(&self.work.u);
+        let mut sums = StationLoads::default();
+        let mut h_min = f64::INFINITY;
+        let mut j_min = 0;
+        for j in 0..n {
+            self.work.delta[j] = -(self.work.u[j] - ubar);
+            // A station sharing an earlier one's film shares its friction
+            // (rep[j] < j, already computed into loads[rep[j]]).
+            let r = self.work.rep[j];
+            if r == j {
+                self.stations[j].friction(&self.work.states[j], &mut self.work.loads[j]);
+            } else {
+                self.work.loads[j] = self.work.loads[r];
+            }
+            let l = self.work.loads[j];
+            let w = self.trib[j] * self.rc.circ / self.total_len;
+            sums.w_hydro += w * l.w_hydro;
+            sums.w_asperity += w * l.w_asperity;
+            sums.friction_viscous += w * l.friction_viscous;
+            sums.friction_boundary += w * l.friction_boundary;
+            sums.film.p_max_pa = sums.film.p_max_pa.max(l.film.p_max_pa);
+            if l.h_min_m < h_min {
+                h_min = l.h_min_m;
+                j_min = j;
+            }
+        }
+        frame.h_m_m = h;
+        frame.h_min_m = h_min;
+        frame.lambda_min = h_min / self.rc.sigma;
+        frame.w_hydro_n = sums.w_hydro;
+        frame.w_asperity_n = sums.w_asperity;
+        frame.load_applied_n = applied * self.rc.circ;
+        frame.friction_viscous_n = sums.friction_viscous;
+        frame.friction_boundary_n = sums.friction_boundary;
+        frame.p_max_film_pa = sums.film.p_max_pa;
+        frame.balance_iterations = iterations;
+        frame.coupling_iterations = iterations;
+        frame.ring_strain_energy_j = if self.rigid {
+            f64::NAN
+        } else {
+            self.modal.strain_energy_j(&self.state).unwrap_or(f64::NAN)
+        };
+        frame.deflection_at_hmin_m = self.work.delta[j_min];
+        frame.deflection_max_m = self.work.delta.iter().map(|v| v.abs()).fold(0.0, f64::max);
+        Ok(())
+    }
+}
