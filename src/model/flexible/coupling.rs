@@ -4,50 +4,51 @@
 
 use super::stations::{foundation_stiffness, group_same_states, offset_of, solve_stations};
 use super::*;
+use crate::model::history::Rates;
+use crate::physics::reynolds::FilmError;
+
+/// What a step starts from (phase 1).
+struct StepStart {
+    /// Step length (s).
+    dt: f64,
+    /// Backward differences of the clearance history.
+    rates: Rates,
+    /// Applied load per unit length (N/m).
+    applied: f64,
+    /// First iterate of the mean clearance h_m (m).
+    h: f64,
+}
+
+/// The global balance of an iterate (phase 4).
+struct Residual {
+    /// Residual (N), outward positive.
+    r: f64,
+    /// Its slope with h (N/m).
+    dr: f64,
+    /// Total film load (N).
+    total: f64,
+    /// Whether every station's rheology has settled.
+    settled: bool,
+}
 
 impl FlexibleRing {
-    /// One coupled step of length `ctx.dt_s`.
+    /// One coupled step of length `ctx.dt_s`: the start (phase 1), then
+    /// the joint iteration of station states (2), film solves (3), global
+    /// balance (4) and ring update (5), safeguarded by a clearance bracket
+    /// and damping, and the accepted step (6).
     pub(super) fn step_once(
         &mut self,
         ctx: &StepContext,
         bc: &Boundary,
         frame: &mut Frame,
     ) -> Result<(), SolveError> {
-        // The bore where the ring is now (z = s, dz/dt = ds/dt = −U).
-        self.set_position(
-            ctx.displacement_m,
-            -ctx.sliding_m_s,
-            ctx.elastic_pressure_pa * self.rc.b_m,
-        );
-        // The bore's tightest point must start with a film too.
-        let tightest = self.bore_gap.iter().copied().fold(0.0, f64::min);
-        if self.history.h1.is_none() {
-            self.history.push(START_CLEARANCE_M - tightest, ctx.dt_s);
-        }
-        let dt = ctx.dt_s;
-        let rates = self.history.rates(dt);
-        let applied = self
-            .rc
-            .applied_n_per_m(ctx.elastic_pressure_pa, bc.p_back_pa);
-        let mut h = self.history.predict().unwrap_or(START_CLEARANCE_M);
-        self.modal
-            .radial_displacement_into(&self.state, &mut self.work.u_old)
-            .map_err(SolveError::Ring)?;
-        self.modal
-            .radial_velocity_into(&self.state, &mut self.work.udot_old)
-            .map_err(SolveError::Ring)?;
-        self.modal
-            .radial_acceleration_into(&self.state, &mut self.work.uddot_old)
-            .map_err(SolveError::Ring)?;
-        // Predict the deflection from the ring's velocity (first-order
-        // extrapolation): fewer coupling iterations than starting from u_old.
+        let StepStart {
+            dt,
+            rates,
+            applied,
+            mut h,
+        } = self.begin_step(ctx, bc)?;
         let n = self.work.u.len();
-        for j in 0..n {
-            self.work.u[j] = self.work.u_old[j] + dt * self.work.udot_old[j];
-        }
-        // Start from a clearance that leaves a film at the tightest station.
-        let ubar0 = self.mean(&self.work.u);
-        h = h.max(1e-8 - offset_of(&self.bore_gap, &self.work.u, ubar0));
         let mut prev_total = f64::NAN;
         // Bracket of the smallest clearance c_min = h + offset: the global
         // residual rises with h (a thicker film carries less), so an
@@ -77,48 +78,9 @@ impl FlexibleRing {
         for it in 1..=MAX_COUPLING_ITERATIONS {
             iterations = it;
             let ubar = self.mean(&self.work.u);
-            for j in 0..n {
-                self.work.udot[j] = self
-                    .modal
-                    .newmark_velocity(
-                        dt,
-                        self.work.u[j],
-                        self.work.u_old[j],
-                        self.work.udot_old[j],
-                        self.work.uddot_old[j],
-                    )
-                    .0;
-            }
-            let udotbar = self.mean(&self.work.udot);
             let lagged = it <= 8 && !full_rheology;
-            self.work.states.clear();
-            for j in 0..n {
-                let c = (h - (self.work.u[j] - ubar) + self.bore_gap[j]).max(CLEARANCE_FLOOR_M);
-                self.work.states.push(StationState {
-                    clearance_m: c,
-                    squeeze_m_s: rates.velocity(h) - (self.work.udot[j] - udotbar) + self.bore_rate[j],
-                    dsqueeze_dclearance_1_s: dudot_du,
-                    sliding_m_s: ctx.sliding_m_s,
-                    p_top_pa: bc.p_top_pa,
-                    p_bot_pa: bc.p_bot_pa,
-                    p_cav_pa: self.rc.p_cav,
-                    rheology: ctx.rheology,
-                    piezo: self.rc.piezo,
-                    // Lagged rheology (one Newton update per coupling
-                    // iteration); converged at every evaluation once the
-                    // coupling has converged, or should it linger (an
-                    // active-set flip-flop between lagged iterations).
-                    rheology_iterations: if lagged { 1 } else { 0 },
-                });
-            }
-            group_same_states(&self.work.states, dt, &mut self.work.rep);
-            match solve_stations(
-                &mut self.stations,
-                &self.work.states,
-                &self.work.rep,
-                &mut self.work.loads,
-                &mut self.work.solve_cost_s,
-            ) {
+            self.station_states(ctx, bc, &rates, h, dudot_du, lagged);
+            match self.solve_films() {
                 Ok(()) => {}
                 Err(e) if e.is_unbounded_pressure() => {
                     // Some station's film has no finite pressure at this
@@ -168,21 +130,12 @@ impl FlexibleRing {
             last_good = Some(h);
             self.work.u_good.copy_from_slice(&self.work.u);
             damp = (2.0 * damp).min(1.0);
-            let mut r = 0.0;
-            let mut dr = 0.0;
-            let mut total = 0.0;
-            let mut settled = true;
-            for j in 0..n {
-                let l = &self.work.loads[j];
-                let w = l.w_hydro + l.w_asperity;
-                self.work.k[j] = foundation_stiffness(-(l.dw_hydro + l.dw_asperity), self.k_cap);
-                r += self.trib[j] * (applied + self.elastic_extra[j] - w);
-                dr += self.trib[j] * self.work.k[j];
-                total += self.trib[j] * w;
-                settled &= l.film.rheology_change < 1e-6;
-            }
-            r += self.rc.m_per_len * self.total_len * rates.acceleration(h);
-            dr += self.rc.m_per_len * self.total_len * rates.c;
+            let Residual {
+                r,
+                dr,
+                total,
+                settled,
+            } = self.balance(applied, h, &rates);
             let scale = self.total_len * applied.abs().max(total / self.total_len);
             let dh = if dr > 0.0 { -r / dr } else { 0.0 };
             // Keep the smallest clearance positive: it may shrink at most 5×
@@ -210,30 +163,7 @@ impl FlexibleRing {
                     h_new = (lo * hi).sqrt() - offset;
                 }
             }
-            for j in 0..n {
-                let f = applied + self.elastic_extra[j]
-                    - self.work.loads[j].w_hydro
-                    - self.work.loads[j].w_asperity;
-                self.work.load[j] = f + self.work.k[j] * (h_new - h) + self.work.k[j] * self.work.u[j];
-            }
-            if self.rigid {
-                self.work.u_new.iter_mut().for_each(|v| *v = 0.0);
-            } else {
-                self.modal
-                    .step_into(
-                        &self.state,
-                        dt,
-                        &self.work.load,
-                        &self.work.k,
-                        &self.work.zeros,
-                        &mut self.work.ws,
-                        &mut self.work.next,
-                    )
-                    .map_err(SolveError::Ring)?;
-                self.modal
-                    .radial_displacement_into(&self.work.next, &mut self.work.u_new)
-                    .map_err(SolveError::Ring)?;
-            }
+            self.ring_update(dt, applied, h, h_new)?;
             // Convergence of the deflection Δ = −(u − ū): the mean ū is
             // carried by h_m and does not reach the film.
             let ubar_new = self.mean(&self.work.u_new);
@@ -295,35 +225,194 @@ impl FlexibleRing {
             }
         }
         if !converged {
-            // Out of load capacity: the balance's root lies where the
-            // film has no finite pressure (bracket collapsed onto a film
-            // failure, or film failures to the end), with the load short.
-            let collapsed = matches!(bracket, (Some(lo), Some(hi)) if hi - lo <= 1e-6 * hi);
-            if last_film_failure.is_some() || (collapsed && last_residuals.0 > JUMP_TOL) {
-                let ubar = self.mean(&self.work.u);
-                let (j_tight, c_tight) = (0..n)
-                    .map(|j| (j, h - (self.work.u[j] - ubar) + self.bore_gap[j]))
-                    .fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
-                return Err(SolveError::LoadCapacity {
-                    crank_deg: ctx.crank_deg,
-                    theta_deg: self.theta[j_tight].to_degrees(),
-                    film_um: c_tight.max(0.0) * 1e6,
-                    unbalanced: last_film_failure.is_none().then_some(last_residuals.0),
-                });
-            }
-            return Err(SolveError::Coupling {
-                crank_deg: ctx.crank_deg,
-                reason: match last_film_failure {
-                    Some(e) => format!(
-                        "after {iterations} iterations: a station's film pressure had no finite solution ({e})"
-                    ),
-                    None => format!(
-                        "after {iterations} iterations: balance residual {:.2e} of the load, load change {:.2e}, deflection change {:.2e}",
-                        last_residuals.0, last_residuals.1, last_residuals.2
-                    ),
-                },
+            return Err(self.step_failure(
+                ctx,
+                h,
+                bracket,
+                last_film_failure,
+                last_residuals,
+                iterations,
+            ));
+        }
+        self.accept_step(h, dt, applied, iterations, frame);
+        Ok(())
+    }
+
+    /// Phase 1, the start of a step: the bore where the ring is now, the
+    /// applied load, the ring's start-of-step motion at the stations, and
+    /// the first iterate (the predicted clearance, the deflection
+    /// extrapolated from the ring's velocity).
+    fn begin_step(&mut self, ctx: &StepContext, bc: &Boundary) -> Result<StepStart, SolveError> {
+        // The bore where the ring is now (z = s, dz/dt = ds/dt = −U).
+        self.set_position(
+            ctx.displacement_m,
+            -ctx.sliding_m_s,
+            ctx.elastic_pressure_pa * self.rc.b_m,
+        );
+        // The bore's tightest point must start with a film too.
+        let tightest = self.bore_gap.iter().copied().fold(0.0, f64::min);
+        if self.history.h1.is_none() {
+            self.history.push(START_CLEARANCE_M - tightest, ctx.dt_s);
+        }
+        let dt = ctx.dt_s;
+        let rates = self.history.rates(dt);
+        let applied = self
+            .rc
+            .applied_n_per_m(ctx.elastic_pressure_pa, bc.p_back_pa);
+        let mut h = self.history.predict().unwrap_or(START_CLEARANCE_M);
+        self.modal
+            .radial_displacement_into(&self.state, &mut self.work.u_old)
+            .map_err(SolveError::Ring)?;
+        self.modal
+            .radial_velocity_into(&self.state, &mut self.work.udot_old)
+            .map_err(SolveError::Ring)?;
+        self.modal
+            .radial_acceleration_into(&self.state, &mut self.work.uddot_old)
+            .map_err(SolveError::Ring)?;
+        // Predict the deflection from the ring's velocity (first-order
+        // extrapolation): fewer coupling iterations than starting from u_old.
+        let n = self.work.u.len();
+        for j in 0..n {
+            self.work.u[j] = self.work.u_old[j] + dt * self.work.udot_old[j];
+        }
+        // Start from a clearance that leaves a film at the tightest station.
+        let ubar0 = self.mean(&self.work.u);
+        h = h.max(1e-8 - offset_of(&self.bore_gap, &self.work.u, ubar0));
+        Ok(StepStart {
+            dt,
+            rates,
+            applied,
+            h,
+        })
+    }
+
+    /// Phase 2, the station states of an iterate (h, u): each station's
+    /// clearance and squeeze (Newmark's velocity of u), and which stations
+    /// share a film solve. `lagged`: one rheology update per solve.
+    fn station_states(
+        &mut self,
+        ctx: &StepContext,
+        bc: &Boundary,
+        rates: &Rates,
+        h: f64,
+        dudot_du: f64,
+        lagged: bool,
+    ) {
+        let (n, dt) = (self.work.u.len(), ctx.dt_s);
+        let ubar = self.mean(&self.work.u);
+        for j in 0..n {
+            self.work.udot[j] = self
+                .modal
+                .newmark_velocity(
+                    dt,
+                    self.work.u[j],
+                    self.work.u_old[j],
+                    self.work.udot_old[j],
+                    self.work.uddot_old[j],
+                )
+                .0;
+        }
+        let udotbar = self.mean(&self.work.udot);
+        self.work.states.clear();
+        for j in 0..n {
+            let c = (h - (self.work.u[j] - ubar) + self.bore_gap[j]).max(CLEARANCE_FLOOR_M);
+            self.work.states.push(StationState {
+                clearance_m: c,
+                squeeze_m_s: rates.velocity(h) - (self.work.udot[j] - udotbar) + self.bore_rate[j],
+                dsqueeze_dclearance_1_s: dudot_du,
+                sliding_m_s: ctx.sliding_m_s,
+                p_top_pa: bc.p_top_pa,
+                p_bot_pa: bc.p_bot_pa,
+                p_cav_pa: self.rc.p_cav,
+                rheology: ctx.rheology,
+                piezo: self.rc.piezo,
+                // Lagged rheology (one Newton update per coupling
+                // iteration); converged at every evaluation once the
+                // coupling has converged, or should it linger (an
+                // active-set flip-flop between lagged iterations).
+                rheology_iterations: if lagged { 1 } else { 0 },
             });
         }
+        group_same_states(&self.work.states, dt, &mut self.work.rep);
+    }
+
+    /// Phase 3, the films of the iterate at every station that is its own
+    /// representative (in parallel), the loads copied to the others.
+    fn solve_films(&mut self) -> Result<(), FilmError> {
+        solve_stations(
+            &mut self.stations,
+            &self.work.states,
+            &self.work.rep,
+            &mut self.work.loads,
+            &mut self.work.solve_cost_s,
+        )
+    }
+
+    /// Phase 4, the global balance of the iterate: the residual
+    /// r = Σ ℓ_j (applied + elastic departure − w_j) + m' L ḧ (N), its slope
+    /// with h, the films' total load (N) and whether their rheology has
+    /// settled; the films' stiffness k_j as the ring's foundation.
+    fn balance(&mut self, applied: f64, h: f64, rates: &Rates) -> Residual {
+        let n = self.work.u.len();
+        let mut r = 0.0;
+        let mut dr = 0.0;
+        let mut total = 0.0;
+        let mut settled = true;
+        for j in 0..n {
+            let l = &self.work.loads[j];
+            let w = l.w_hydro + l.w_asperity;
+            self.work.k[j] = foundation_stiffness(-(l.dw_hydro + l.dw_asperity), self.k_cap);
+            r += self.trib[j] * (applied + self.elastic_extra[j] - w);
+            dr += self.trib[j] * self.work.k[j];
+            total += self.trib[j] * w;
+            settled &= l.film.rheology_change < 1e-6;
+        }
+        r += self.rc.m_per_len * self.total_len * rates.acceleration(h);
+        dr += self.rc.m_per_len * self.total_len * rates.c;
+        Residual {
+            r,
+            dr,
+            total,
+            settled,
+        }
+    }
+
+    /// Phase 5, the ring's update: re-stepped from its start-of-step state
+    /// under the films' loads linearised about the iterate (k_j as a
+    /// restoring foundation), for the clearance `h_new`; into `u_new`.
+    fn ring_update(&mut self, dt: f64, applied: f64, h: f64, h_new: f64) -> Result<(), SolveError> {
+        let n = self.work.u.len();
+        for j in 0..n {
+            let f = applied + self.elastic_extra[j]
+                - self.work.loads[j].w_hydro
+                - self.work.loads[j].w_asperity;
+            self.work.load[j] = f + self.work.k[j] * (h_new - h) + self.work.k[j] * self.work.u[j];
+        }
+        if self.rigid {
+            self.work.u_new.iter_mut().for_each(|v| *v = 0.0);
+        } else {
+            self.modal
+                .step_into(
+                    &self.state,
+                    dt,
+                    &self.work.load,
+                    &self.work.k,
+                    &self.work.zeros,
+                    &mut self.work.ws,
+                    &mut self.work.next,
+                )
+                .map_err(SolveError::Ring)?;
+            self.modal
+                .radial_displacement_into(&self.work.next, &mut self.work.u_new)
+                .map_err(SolveError::Ring)?;
+        }
+        Ok(())
+    }
+
+    /// Phase 6, the accepted step: the ring's new state, the clearance
+    /// history, the stations' friction and the frame's ring values.
+    fn accept_step(&mut self, h: f64, dt: f64, applied: f64, iterations: u32, frame: &mut Frame) {
+        let n = self.work.u.len();
         // Accept: the loads were evaluated at (h, u); the ring state from them.
         if !self.rigid {
             std::mem::swap(&mut self.state, &mut self.work.next);
@@ -373,6 +462,49 @@ impl FlexibleRing {
         };
         frame.deflection_at_hmin_m = self.work.delta[j_min];
         frame.deflection_max_m = self.work.delta.iter().map(|v| v.abs()).fold(0.0, f64::max);
-        Ok(())
+    }
+
+    /// Why a step did not converge: out of load capacity where the
+    /// balance's root lies where the film has no finite pressure (bracket
+    /// collapsed onto a film failure, or film failures to the end), else
+    /// the coupling's last residuals.
+    fn step_failure(
+        &self,
+        ctx: &StepContext,
+        h: f64,
+        bracket: (Option<f64>, Option<f64>),
+        last_film_failure: Option<String>,
+        last_residuals: (f64, f64, f64),
+        iterations: u32,
+    ) -> SolveError {
+        let n = self.work.u.len();
+        // Out of load capacity: the balance's root lies where the
+        // film has no finite pressure (bracket collapsed onto a film
+        // failure, or film failures to the end), with the load short.
+        let collapsed = matches!(bracket, (Some(lo), Some(hi)) if hi - lo <= 1e-6 * hi);
+        if last_film_failure.is_some() || (collapsed && last_residuals.0 > JUMP_TOL) {
+            let ubar = self.mean(&self.work.u);
+            let (j_tight, c_tight) = (0..n)
+                .map(|j| (j, h - (self.work.u[j] - ubar) + self.bore_gap[j]))
+                .fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
+            return SolveError::LoadCapacity {
+                crank_deg: ctx.crank_deg,
+                theta_deg: self.theta[j_tight].to_degrees(),
+                film_um: c_tight.max(0.0) * 1e6,
+                unbalanced: last_film_failure.is_none().then_some(last_residuals.0),
+            };
+        }
+        SolveError::Coupling {
+            crank_deg: ctx.crank_deg,
+            reason: match last_film_failure {
+                Some(e) => format!(
+                    "after {iterations} iterations: a station's film pressure had no finite solution ({e})"
+                ),
+                None => format!(
+                    "after {iterations} iterations: balance residual {:.2e} of the load, load change {:.2e}, deflection change {:.2e}",
+                    last_residuals.0, last_residuals.1, last_residuals.2
+                ),
+            },
+        }
     }
 }

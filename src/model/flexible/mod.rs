@@ -287,7 +287,8 @@ impl FlexibleRing {
     /// circumferential length it stands for (m): stations that shared a
     /// film solve give their representative's film.
     pub fn station_films(&self) -> impl Iterator<Item = (f64, &Conjunction)> + '_ {
-        self.work.rep
+        self.work
+            .rep
             .iter()
             .zip(&self.trib)
             .map(|(&r, &l)| (l, &self.stations[r]))
