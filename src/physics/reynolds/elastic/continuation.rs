@@ -1,0 +1,425 @@
+//! Reaching a clearance by continuation in the load (the load
+//! prescribed, the clearance an unknown), the cold start, and the dense
+//! solve's driver.
+
+use super::*;
+
+impl ReynoldsSolver {
+    /// σ = d ln h_min/d ln W of the last load-prescribed solve, from its
+    /// bordered LU: [J, ∂F/∂c'; wᵀ, 0] (dp, dc') = (0, dW), and the change
+    /// of the film at its thinnest node k, dh_k = x_k dc' + (dh/dp)_k · dp
+    /// (the held reference node, whose film is c', may differ from k).
+    pub(super) fn load_slope(&self, c: &mut Coupling) -> f64 {
+        let n = self.n;
+        let m = c.free.len();
+        let mut rhs = std::mem::take(&mut c.work2);
+        rhs[..m].iter_mut().for_each(|v| *v = 0.0);
+        rhs[m] = 1.0;
+        c.lu.solve_transposed(&mut rhs[..m + 1]);
+        let dc_dw = rhs[m];
+        let (k, h_min) =
+            c.h.iter().enumerate().fold(
+                (0, f64::INFINITY),
+                |a, (i, &v)| if v < a.1 { (i, v) } else { a },
+            );
+        let row = &c.hmat[k * n..(k + 1) * n];
+        let mut dh = c.xs[k] * dc_dw;
+        for (fi, &i) in c.free.iter().enumerate() {
+            dh += row[i] * rhs[fi];
+        }
+        c.work2 = rhs;
+        dh * c.load_w / h_min
+    }
+
+    /// A load-prescribed solve at `w` from the current state (pressure and
+    /// `c.shift`); on success sets `c.load_w` and `c.sigma`.
+    pub(super) fn newton_at_load(
+        &mut self,
+        prob: &FilmProblem<'_>,
+        c: &mut Coupling,
+        p_c: f64,
+        scale: f64,
+        w: f64,
+        steps: &mut usize,
+    ) -> Result<(), FilmError> {
+        self.newton_dense(prob, c, p_c, scale, Mode::Load(w), MAX_STAGE_STEPS, steps)?;
+        c.load_w = w;
+        c.sigma = self.load_slope(c);
+        Ok(())
+    }
+
+    /// Continuation in the load from a load-prescribed solution (pressure,
+    /// `c.shift`, `c.load_w`, `c.sigma`) to the given clearance: the
+    /// smallest film h_min(W) of load-prescribed solutions is driven to c,
+    /// by Newton steps on ln h_min(ln W) with the slope σ of each solve (at
+    /// most ×2 in W) until a load with h_min < c is found, then by
+    /// regula falsi (Illinois) inside the bracket; a step whose solve fails
+    /// is halved. The clearance is insensitive to the load in the EHL
+    /// regime (σ ≈ −0.1), which is what makes a solve at fixed clearance
+    /// from far away fail and one at fixed load succeed.
+    ///
+    /// h_min(W) need not be monotone: with the squeeze rate given, a
+    /// growing load flattens a wider contact, whose squeeze film then stands
+    /// thicker, and on a coarse grid the smallest film wanders between
+    /// nodes. Until a bracket exists the load keeps growing (σ ≥ 0 steps
+    /// ×2); if no film as thin as c appears within 10⁴ × the starting load
+    /// (or a solve fails for good), the clearance is reported as having no
+    /// finite solution (a force balance then opens the film).
+    pub(super) fn load_continuation(
+        &mut self,
+        prob: &FilmProblem<'_>,
+        c: &mut Coupling,
+        p_c: f64,
+        scale: f64,
+        steps: &mut usize,
+    ) -> Result<(), FilmError> {
+        let c_given = min_film(prob.h_m);
+        let target = c_given.ln();
+        let u_start = c.load_w.ln();
+        // (ln W, ln h_min − ln c) with g > 0 (lo) and g < 0 (hi).
+        let (mut lo, mut hi): (Option<(f64, f64)>, Option<(f64, f64)>) = (None, None);
+        let mut side = 0i8;
+        let max_du = std::f64::consts::LN_2;
+        let mut save_p = self.p.clone();
+        let mut save_h = c.h.clone();
+        let no_solution = |g: f64, steps: usize| FilmError::RheologyNotConverged {
+            iterations: steps,
+            change: g,
+        };
+        for _ in 0..60 {
+            let u = c.load_w.ln();
+            // The smallest film of the load-prescribed solution (its shape
+            // does not depend on the reference node, only the label c' of
+            // the held node does).
+            let h_min = c.h.iter().copied().fold(f64::INFINITY, f64::min);
+            let g = h_min.ln() - target;
+            if g.abs() < LOAD_CONTINUATION_TOL {
+                return Ok(());
+            }
+            let mut un = match (g > 0.0, hi) {
+                (true, None) => {
+                    lo = Some((u, g));
+                    if u - u_start > 4.0 * std::f64::consts::LN_10 {
+                        return Err(no_solution(g, *steps));
+                    }
+                    if c.sigma < 0.0 && c.sigma.is_finite() {
+                        u + (-g / c.sigma).clamp(-max_du, max_du)
+                    } else {
+                        u + max_du
+                    }
+                }
+                (true, Some(_)) => {
+                    if lo.is_none_or(|(l, _)| u > l) {
+                        lo = Some((u, g));
+                    }
+                    if side == 1 {
+                        hi = hi.map(|(h, gh)| (h, 0.5 * gh));
+                    }
+                    side = 1;
+                    f64::NAN
+                }
+                (false, _) => {
+                    if hi.is_none_or(|(h, _)| u < h) {
+                        hi = Some((u, g));
+                    }
+                    if side == -1 {
+                        lo = lo.map(|(l, gl)| (l, 0.5 * gl));
+                    }
+                    side = -1;
+                    match lo {
+                        Some(_) => f64::NAN,
+                        None => u - max_du,
+                    }
+                }
+            };
+            if un.is_nan() {
+                // Regula falsi (Illinois) inside the bracket.
+                let ((l, gl), (h, gh)) = (lo.unwrap_or((u, g)), hi.unwrap_or((u, g)));
+                if h - l < 1e-12 {
+                    return Err(no_solution(g, *steps));
+                }
+                un = (l * gh - h * gl) / (gh - gl);
+                if !(un > l && un < h) {
+                    un = 0.5 * (l + h);
+                }
+            }
+            save_p.copy_from_slice(&self.p);
+            save_h.copy_from_slice(&c.h);
+            let (shift0, w0, s0) = (c.shift, c.load_w, c.sigma);
+            let mut ok = false;
+            for _ in 0..6 {
+                match self.newton_at_load(prob, c, p_c, scale, un.exp(), steps) {
+                    Ok(()) => {
+                        ok = true;
+                        break;
+                    }
+                    Err(_) => {
+                        self.p.copy_from_slice(&save_p);
+                        c.h.copy_from_slice(&save_h);
+                        c.shift = shift0;
+                        c.load_w = w0;
+                        c.sigma = s0;
+                        un = 0.5 * (u + un);
+                    }
+                }
+            }
+            if !ok {
+                return Err(no_solution(g, *steps));
+            }
+        }
+        Err(no_solution(f64::NAN, *steps))
+    }
+
+    /// The coupled film with the load ∫ p dx = `load` prescribed and the
+    /// clearance an unknown (the classical EHL formulation): from the last
+    /// solution (or a cold start), Newton on the bordered system, stepping
+    /// the load geometrically (at most ×2, halved on failure) to `load`.
+    /// Returns the summary (`dload_dshift` = dw/dc of the solution) and the
+    /// clearance (its smallest film).
+    pub(in crate::physics::reynolds) fn solve_load(
+        &mut self,
+        prob: &FilmProblem<'_>,
+        c: &mut Coupling,
+        load: f64,
+    ) -> Result<(FilmSummary, f64), FilmError> {
+        let n = self.n;
+        let p_c = prob.p_cav_pa.min(prob.p_top_pa).min(prob.p_bot_pa);
+        let scale = prob.p_top_pa.abs().max(prob.p_bot_pa.abs()).max(1.0);
+        let c_given = min_film(prob.h_m);
+        let mut steps = 0;
+        c.blend = 1.0;
+        let mut started = false;
+        if let Some(c_prev) = c.sol_c.filter(|v| *v > 0.0 && c.sol_w > 0.0) {
+            self.p.copy_from_slice(&c.sol_p);
+            c.shift = c_prev - c_given;
+            c.has_film = false;
+            started = self
+                .newton_at_load(prob, c, p_c, scale, c.sol_w, &mut steps)
+                .is_ok();
+        }
+        if !started {
+            self.cold_start(prob, c, p_c, scale, &mut steps)?;
+        }
+        let target = load.ln();
+        let mut save_p = self.p.clone();
+        let mut save_h = c.h.clone();
+        for _ in 0..200 {
+            let u = c.load_w.ln();
+            if (u - target).abs() < 1e-14 {
+                break;
+            }
+            let mut un = u + (target - u).clamp(-std::f64::consts::LN_2, std::f64::consts::LN_2);
+            save_p.copy_from_slice(&self.p);
+            save_h.copy_from_slice(&c.h);
+            let (shift0, w0, s0) = (c.shift, c.load_w, c.sigma);
+            let mut ok = false;
+            for _ in 0..8 {
+                let w = if (un - target).abs() < 1e-14 {
+                    load
+                } else {
+                    un.exp()
+                };
+                if self
+                    .newton_at_load(prob, c, p_c, scale, w, &mut steps)
+                    .is_ok()
+                {
+                    ok = true;
+                    break;
+                }
+                self.p.copy_from_slice(&save_p);
+                c.h.copy_from_slice(&save_h);
+                c.shift = shift0;
+                c.load_w = w0;
+                c.sigma = s0;
+                un = 0.5 * (u + un);
+            }
+            if !ok {
+                return Err(FilmError::RheologyNotConverged {
+                    iterations: steps,
+                    change: (u - target).abs(),
+                });
+            }
+        }
+        // The clearance (for the squeeze rate) is the film at the held
+        // reference node: solve again until that node is the thinnest.
+        for _ in 0..4 {
+            let h_ref = c.h[c.ref_node];
+            if !c.h.iter().any(|&v| v < h_ref * (1.0 - 1e-12)) {
+                break;
+            }
+            self.newton_at_load(prob, c, p_c, scale, load, &mut steps)?;
+        }
+        if self.p.iter().any(|v| !v.is_finite()) {
+            self.have_pressure = false;
+            return Err(FilmError::NonFinite);
+        }
+        self.have_pressure = true;
+        let h_min = c.h.iter().copied().fold(f64::INFINITY, f64::min);
+        let summary = FilmSummary {
+            rheology_iterations: steps,
+            elastic_newton_steps: steps,
+            rheology_change: c.last_step,
+            load_n_per_m: self.integrate(&self.p),
+            dload_dshift: c.load_w / (c.sigma * h_min),
+            p_max_pa: self.p.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            cavitated_nodes: self.active.iter().filter(|&&a| a).count(),
+            deflection_m: c.max_defl,
+            ..FilmSummary::default()
+        };
+        let h = std::mem::take(&mut c.h);
+        self.compute_film_fraction(prob, &h, p_c);
+        c.h = h;
+        c.dh_dc.iter_mut().for_each(|v| *v = 1.0);
+        c.keep_solution(&self.p, h_min, summary.load_n_per_m);
+        let _ = n;
+        Ok((summary, h_min))
+    }
+
+    /// A first coupled solution for the load continuation where none is
+    /// kept: the weakly coupled (Picard) solve at clearances 2, 4, 8 … × c,
+    /// where the deflection is smaller relative to the film, until one
+    /// converges; then a load-prescribed solve at its load.
+    pub(super) fn cold_start(
+        &mut self,
+        prob: &FilmProblem<'_>,
+        c: &mut Coupling,
+        p_c: f64,
+        scale: f64,
+        steps: &mut usize,
+    ) -> Result<(), FilmError> {
+        let n = self.n;
+        let c_given = min_film(prob.h_m);
+        let mut h0s = vec![0.0; n];
+        for k in 1..=20 {
+            let shift = c_given * (2.0_f64.powi(k) - 1.0);
+            for (v, &h) in h0s.iter_mut().zip(prob.h_m) {
+                *v = h + shift;
+            }
+            let pr = FilmProblem {
+                h_m: &h0s,
+                squeeze_m_s: prob.squeeze_m_s + prob.dsqueeze_dshift_1_s * shift,
+                rheology_iterations: 0,
+                ..*prob
+            };
+            for i in 0..n {
+                let t = i as f64 / (n - 1) as f64;
+                self.p[i] = prob.p_top_pa + t * (prob.p_bot_pa - prob.p_top_pa);
+                self.active[i] = false;
+            }
+            c.has_film = false;
+            let Ok(film) = self.iterate(&pr, Some(&mut *c), p_c, scale, false) else {
+                continue;
+            };
+            c.shift = shift;
+            c.blend = 1.0;
+            if self
+                .newton_at_load(prob, c, p_c, scale, film.load_n_per_m, steps)
+                .is_ok()
+            {
+                return Ok(());
+            }
+        }
+        Err(FilmError::NonFinite)
+    }
+
+    /// The coupled film solve by dense Newton (strong coupling): at the
+    /// given clearance from the current pressure; should that fail, by load
+    /// continuation from the last solution (or from a cold start) to the
+    /// clearance, finished at the clearance itself.
+    pub(in crate::physics::reynolds) fn solve_dense(
+        &mut self,
+        prob: &FilmProblem<'_>,
+        c: &mut Coupling,
+        p_c: f64,
+        scale: f64,
+    ) -> Result<FilmSummary, FilmError> {
+        let mut steps = 0;
+        let c_given = min_film(prob.h_m);
+        let unbounded = |steps: usize| FilmError::RheologyNotConverged {
+            iterations: steps,
+            change: f64::INFINITY,
+        };
+        // The blend is held during a Newton solve and updated from the
+        // solution (it is 1 wherever this path is taken, r ≥ 5 % ≫ 2ε).
+        c.blend = 1.0;
+        let mut slope = f64::NAN;
+        for _ in 0..4 {
+            let direct = self
+                .newton_dense(
+                    prob,
+                    c,
+                    p_c,
+                    scale,
+                    Mode::Clearance,
+                    MAX_DIRECT_STEPS,
+                    &mut steps,
+                )
+                .is_ok();
+            if direct {
+                slope = self.dense_sensitivity(prob, c);
+            }
+            // The solution must lie on the branch that joins the thick,
+            // lightly loaded film, where the load falls as the clearance
+            // grows (dw/dc < 0); a solution on the thicker branch beyond the
+            // minimum of c(W) is rejected.
+            if !(direct && slope < 0.0) {
+                let mut started = false;
+                if let Some(c_prev) = c.sol_c.filter(|v| *v > 0.0 && c.sol_w > 0.0) {
+                    self.p.copy_from_slice(&c.sol_p);
+                    c.shift = c_prev - c_given;
+                    c.has_film = false;
+                    started = self
+                        .newton_at_load(prob, c, p_c, scale, c.sol_w, &mut steps)
+                        .is_ok();
+                }
+                if !started {
+                    self.cold_start(prob, c, p_c, scale, &mut steps)?;
+                }
+                self.load_continuation(prob, c, p_c, scale, &mut steps)?;
+                self.newton_dense(
+                    prob,
+                    c,
+                    p_c,
+                    scale,
+                    Mode::Clearance,
+                    MAX_NEWTON_STEPS,
+                    &mut steps,
+                )?;
+                slope = self.dense_sensitivity(prob, c);
+                if !(slope < 0.0) {
+                    return Err(unbounded(steps));
+                }
+            }
+            // Consistency of the held quantities with the solution: the
+            // blend, and the reference node (still the thinnest?).
+            let s = blend(c.ratio);
+            let h_ref = c.h[c.ref_node];
+            let hopped = c.h.iter().any(|&v| v < h_ref * (1.0 - 1e-12));
+            if (s - c.blend).abs() <= 1e-9 && !hopped {
+                break;
+            }
+            c.blend = s;
+        }
+        if self.p.iter().any(|v| !v.is_finite()) {
+            self.have_pressure = false;
+            return Err(FilmError::NonFinite);
+        }
+        self.have_pressure = true;
+        let summary = FilmSummary {
+            rheology_iterations: steps,
+            elastic_newton_steps: steps,
+            rheology_change: c.last_step,
+            load_n_per_m: self.integrate(&self.p),
+            dload_dshift: slope,
+            p_max_pa: self.p.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            cavitated_nodes: self.active.iter().filter(|&&a| a).count(),
+            deflection_m: c.max_defl,
+            ..FilmSummary::default()
+        };
+        let h = std::mem::take(&mut c.h);
+        self.compute_film_fraction(prob, &h, p_c);
+        c.h = h;
+        c.keep_solution(&self.p, c_given, summary.load_n_per_m);
+        Ok(summary)
+    }
+}

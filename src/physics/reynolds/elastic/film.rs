@@ -1,0 +1,483 @@
+//! The coupling's film: the deforming pressure, the deformed film and its
+//! reference node, the Picard refresh, the implicit asperity film, and the
+//! film's Jacobian dh/dp for the dense Newton steps.
+
+use super::*;
+
+impl Coupling {
+    pub(in crate::physics::reynolds) fn new(film: ElasticFilm) -> Self {
+        let n = film.len();
+        Self {
+            film,
+            h: vec![0.0; n],
+            dh_dc: vec![1.0; n],
+            delta: vec![0.0; n],
+            ref_node: 0,
+            hold_ref: false,
+            gref: Vec::new(),
+            gref_node: usize::MAX,
+            q: vec![0.0; n],
+            blend: 0.0,
+            ratio: 0.0,
+            max_defl: 0.0,
+            skipped: true,
+            has_film: false,
+            last_step: 0.0,
+            hmat: vec![0.0; n * n],
+            bl: vec![0.0; n],
+            bc: vec![0.0; n],
+            br: vec![0.0; n],
+            dscale: vec![1.0; n],
+            act: vec![false; n],
+            free: Vec::with_capacity(n),
+            loc: vec![usize::MAX; n],
+            lu: DenseLu::default(),
+            asp_nodes: Vec::with_capacity(n),
+            asp_slope: Vec::with_capacity(n),
+            asp_lu: DenseLu::default(),
+            dp: vec![0.0; n],
+            p_save: vec![0.0; n],
+            h_save: vec![0.0; n],
+            work: vec![0.0; n],
+            work2: vec![0.0; n + 1],
+            zt: Vec::new(),
+            jrow: vec![0.0; n],
+            xs: vec![1.0; n],
+            h0s: vec![0.0; n],
+            shift: 0.0,
+            load_w: 0.0,
+            sigma: f64::NAN,
+            sol_p: vec![0.0; n],
+            sol_c: None,
+            sol_w: 0.0,
+        }
+    }
+
+    /// Keeps the solution just found (pressure `p`, clearance, load) for the
+    /// warm start of a later load continuation.
+    pub(in crate::physics::reynolds) fn keep_solution(
+        &mut self,
+        p: &[f64],
+        clearance_m: f64,
+        load_n_per_m: f64,
+    ) {
+        self.sol_p.copy_from_slice(p);
+        self.sol_c = Some(clearance_m);
+        self.sol_w = load_n_per_m;
+    }
+
+    pub(in crate::physics::reynolds) fn reset(&mut self) {
+        self.has_film = false;
+        self.sol_c = None;
+        self.skipped = true;
+        self.blend = 0.0;
+        self.ratio = 0.0;
+        self.max_defl = 0.0;
+        self.dh_dc.iter_mut().for_each(|v| *v = 1.0);
+    }
+
+    /// r = max |δ_i| / h_m,i of the last refresh.
+    pub(in crate::physics::reynolds) fn ratio(&self) -> f64 {
+        self.ratio
+    }
+
+    /// Whether the last refresh left the film rigid.
+    pub(in crate::physics::reynolds) fn skipped(&self) -> bool {
+        self.skipped
+    }
+
+    /// Largest |s δ_i| of the film in use (m).
+    pub(in crate::physics::reynolds) fn max_deflection_m(&self) -> f64 {
+        self.max_defl
+    }
+
+    pub(super) fn set_rigid(&mut self, h0: &[f64], ratio: f64) {
+        self.h.copy_from_slice(h0);
+        self.blend = 0.0;
+        self.ratio = ratio;
+        self.max_defl = 0.0;
+        self.skipped = true;
+        self.has_film = true;
+    }
+
+    /// The deforming pressure at `p` with the asperity part at the last
+    /// film; returns (∫ q dx, max q, first and last loaded node).
+    pub(super) fn load_at(
+        &mut self,
+        prob: &FilmProblem<'_>,
+        p: &[f64],
+        wgt: &[f64],
+        with_asperity: bool,
+    ) -> (f64, f64, usize, usize) {
+        let n = self.film.len();
+        let p_ref = prob.p_top_pa.min(prob.p_bot_pa);
+        let asp = if with_asperity {
+            self.film.asperity().copied()
+        } else {
+            None
+        };
+        let hq: &[f64] = if self.has_film { &self.h } else { prob.h_m };
+        let (mut w, mut qmax, mut lo, mut hi) = (0.0, 0.0_f64, n, 0);
+        for j in 0..n {
+            let mut q = (p[j] - p_ref).max(0.0);
+            if let Some(a) = &asp {
+                q += a.at(hq[j]).pressure_pa;
+            }
+            self.q[j] = q;
+            w += wgt[j] * q;
+            if q > 0.0 {
+                qmax = qmax.max(q);
+                lo = lo.min(j);
+                hi = j;
+            }
+        }
+        (w, qmax, lo, hi)
+    }
+
+    /// Whether the cheap bound says the deflection of pressure `p` is
+    /// negligible (O(n)).
+    pub(in crate::physics::reynolds) fn skips_at(
+        &mut self,
+        prob: &FilmProblem<'_>,
+        p: &[f64],
+        wgt: &[f64],
+    ) -> bool {
+        let (w, qmax, _, _) = self.load_at(prob, p, wgt, true);
+        let h0_min = prob.h_m.iter().copied().fold(f64::INFINITY, f64::min);
+        !(self.film.variation_bound_m(w, qmax) >= SKIP_RELATIVE_DEFLECTION * h0_min)
+    }
+
+    /// The deformed film from `delta` (full compliance, apex-relative) and
+    /// the blend s: h_i = h_m,i + s (δ_i − δ_k*) − (h_m,k* − min h_m), k*
+    /// the node where h_m + s δ is least (or the held one), so that the
+    /// smallest film stays the clearance (the undeformed smallest film).
+    /// Sets `h`, `ref_node`, `max_defl`; false if the film is not positive
+    /// and finite.
+    pub(super) fn deform(&mut self, h0: &[f64]) -> bool {
+        let n = self.film.len();
+        let s = self.blend;
+        let (mut k, mut best) = (0, f64::INFINITY);
+        let mut h0_min = f64::INFINITY;
+        for i in 0..n {
+            let g = h0[i] + s * self.delta[i];
+            if g < best {
+                best = g;
+                k = i;
+            }
+            h0_min = h0_min.min(h0[i]);
+        }
+        if self.hold_ref {
+            k = self.ref_node;
+            best = h0[k] + s * self.delta[k];
+        }
+        self.ref_node = k;
+        let lift = h0[k] - h0_min;
+        let dk = self.delta[k];
+        let mut feasible = best.is_finite();
+        let mut dmax = 0.0_f64;
+        for i in 0..n {
+            let d = s * (self.delta[i] - dk) - lift;
+            let v = h0[i] + d;
+            self.h[i] = v;
+            dmax = dmax.max(d.abs());
+            feasible &= v > 0.0 && v.is_finite();
+        }
+        self.max_defl = dmax;
+        feasible
+    }
+
+    /// Row i of G̃ = G − 1 G_{k*} (k* = `ref_node`): the deflection relative
+    /// to the reference node, which the film's slopes follow.
+    pub(super) fn gref_row(&mut self, i: usize) -> &[f64] {
+        let n = self.film.len();
+        if self.gref_node != self.ref_node {
+            self.gref.resize(n * n, 0.0);
+            let k = self.ref_node;
+            for r in 0..n {
+                for j in 0..n {
+                    self.gref[r * n + j] = self.film.row(r)[j] - self.film.row(k)[j];
+                }
+            }
+            self.gref_node = k;
+        }
+        &self.gref[i * n..(i + 1) * n]
+    }
+
+    /// Picard refresh: the film from the deflection of pressure `p` (the
+    /// asperity part at the last film). Returns true where the coupling is
+    /// strong (dense Newton needed): r ≥ 5 % or a film not positive.
+    pub(in crate::physics::reynolds) fn refresh(
+        &mut self,
+        prob: &FilmProblem<'_>,
+        p: &[f64],
+        wgt: &[f64],
+    ) -> bool {
+        let n = self.film.len();
+        let h0 = prob.h_m;
+        let (w, qmax, lo, hi) = self.load_at(prob, p, wgt, true);
+        let h0_min = h0.iter().copied().fold(f64::INFINITY, f64::min);
+        if !(self.film.variation_bound_m(w, qmax) >= SKIP_RELATIVE_DEFLECTION * h0_min) {
+            self.set_rigid(h0, 0.0);
+            return false;
+        }
+        let inv_e = 1.0 / self.film.composite_modulus_pa();
+        self.film.apply(&self.q, lo, hi, inv_e, &mut self.delta);
+        let mut r = 0.0_f64;
+        for i in 0..n {
+            r = r.max(self.delta[i].abs() / h0[i]);
+        }
+        let s = blend(r);
+        if s == 0.0 {
+            self.set_rigid(h0, r);
+            return false;
+        }
+        self.blend = s;
+        self.ratio = r;
+        self.skipped = false;
+        self.has_film = true;
+        let feasible = self.deform(h0);
+        !feasible || r >= DENSE_RELATIVE_DEFLECTION || !r.is_finite()
+    }
+
+    /// The film at pressure `p` with the asperity pressure at that same
+    /// film (implicit: fixed-point iteration, Newton on the asperity-contact
+    /// nodes should it contract slowly), compliance s/E' with the blend s
+    /// held. Sets `h`, `delta`, `ref_node`, `ratio`, `max_defl`; false if
+    /// the film is not positive and finite.
+    pub(super) fn film_at(&mut self, prob: &FilmProblem<'_>, p: &[f64]) -> bool {
+        let n = self.film.len();
+        let h0 = prob.h_m;
+        let p_ref = prob.p_top_pa.min(prob.p_bot_pa);
+        let inv_e = 1.0 / self.film.composite_modulus_pa();
+        let c = self.blend * inv_e;
+        let (mut lo, mut hi) = (n, 0);
+        for j in 0..n {
+            let q = (p[j] - p_ref).max(0.0);
+            self.q[j] = q;
+            if q > 0.0 {
+                lo = lo.min(j);
+                hi = j;
+            }
+        }
+        // work = (1/E') G q_p: the film-pressure deflection.
+        self.film.apply(&self.q, lo, hi, inv_e, &mut self.work);
+        let h0_min = h0.iter().copied().fold(f64::INFINITY, f64::min);
+        let feasible = match self.film.asperity().copied() {
+            None => {
+                self.delta.copy_from_slice(&self.work);
+                self.deform(h0)
+            }
+            Some(asp) => {
+                // x = film(h0, s (work + (1/E') G a(x))).
+                if !(self.has_film && self.h.iter().all(|&v| v > 0.0 && v.is_finite())) {
+                    self.delta.copy_from_slice(&self.work);
+                    self.deform(h0);
+                }
+                // Fixed-point iteration (it contracts by the asperity
+                // stiffness times the compliance, ~1e-2 for engineering
+                // surfaces); Newton on the contact nodes should it
+                // contract slowly.
+                let mut converged = false;
+                let mut use_newton = false;
+                let mut prev_res = f64::INFINITY;
+                for _ in 0..40 {
+                    let (mut alo, mut ahi) = (n, 0);
+                    self.asp_nodes.clear();
+                    self.asp_slope.clear();
+                    for j in 0..n {
+                        let pt = asp.at(self.h[j].max(0.0));
+                        self.q[j] = pt.pressure_pa;
+                        if pt.pressure_pa > 0.0 || pt.dpressure_dh != 0.0 {
+                            alo = alo.min(j);
+                            ahi = j;
+                            self.asp_nodes.push(j);
+                            self.asp_slope.push(pt.dpressure_dh);
+                        }
+                    }
+                    self.film.apply(&self.q, alo, ahi, inv_e, &mut self.delta);
+                    for i in 0..n {
+                        self.delta[i] += self.work[i];
+                    }
+                    // The film this deflection gives, and the residual.
+                    self.h_save.copy_from_slice(&self.h);
+                    if !self.deform(h0) {
+                        // Keep iterating from the new film only if finite.
+                        if !self.h.iter().all(|v| v.is_finite()) {
+                            return false;
+                        }
+                    }
+                    let mut res_max = 0.0_f64;
+                    for i in 0..n {
+                        let r = self.h_save[i] - self.h[i];
+                        self.work2[i] = r;
+                        res_max = res_max.max(r.abs());
+                    }
+                    if !res_max.is_finite() {
+                        return false;
+                    }
+                    if res_max <= FILM_TOL * h0_min {
+                        converged = true;
+                        break;
+                    }
+                    use_newton |= res_max > 0.3 * prev_res;
+                    prev_res = res_max;
+                    // Newton: (I − C G̃ Q_h) Δx = −R from the old film x,
+                    // on the contact nodes A and extended:
+                    // Δx = −R + C G̃_{:,A} Q_A Δx_A.
+                    let m = self.asp_nodes.len();
+                    if use_newton && m > 0 && c > 0.0 {
+                        let nodes = std::mem::take(&mut self.asp_nodes);
+                        let slope = std::mem::take(&mut self.asp_slope);
+                        let mut mat = std::mem::take(&mut self.asp_lu.a);
+                        mat.clear();
+                        mat.resize(m * m, 0.0);
+                        for (bi, &i) in nodes.iter().enumerate() {
+                            let row = self.gref_row(i);
+                            for (bj, &j) in nodes.iter().enumerate() {
+                                mat[bj * m + bi] =
+                                    f64::from(u8::from(bi == bj)) - c * row[j] * slope[bj];
+                            }
+                        }
+                        self.asp_lu.a = mat;
+                        self.asp_lu.m = m;
+                        let ok = self.asp_lu.factor();
+                        if ok {
+                            let mut ya: Vec<f64> = nodes.iter().map(|&i| -self.work2[i]).collect();
+                            self.asp_lu.solve(&mut ya);
+                            for (v, &d) in ya.iter_mut().zip(&slope) {
+                                *v *= d;
+                            }
+                            for i in 0..n {
+                                let row = self.gref_row(i);
+                                let mut acc = 0.0;
+                                for (k, &j) in nodes.iter().enumerate() {
+                                    acc += row[j] * ya[k];
+                                }
+                                self.h[i] = self.h_save[i] - self.work2[i] + c * acc;
+                            }
+                        }
+                        self.asp_nodes = nodes;
+                        self.asp_slope = slope;
+                        if !ok {
+                            return false;
+                        }
+                    }
+                    if !self.h.iter().all(|&v| v.is_finite()) {
+                        return false;
+                    }
+                }
+                if !converged {
+                    return false;
+                }
+                self.h.iter().all(|&v| v > 0.0 && v.is_finite())
+            }
+        };
+        let mut r = 0.0_f64;
+        for i in 0..n {
+            r = r.max(self.delta[i].abs() / h0[i]);
+        }
+        self.ratio = r;
+        self.skipped = false;
+        self.has_film = true;
+        feasible
+    }
+
+    /// dh/dp (row-major n × n) at the current film: C G̃ Q_p corrected on
+    /// the asperity nodes A, (I − C G̃ Q_h)⁻¹ C G̃ Q_p
+    /// = C G̃ Q_p + Z Y with Z = C G̃_{:,A} Q_A and Y = (I − C G̃_AA Q_A)⁻¹
+    /// (C G̃ Q_p)_A (the rows A of dh/dp); G̃ the influence matrix relative
+    /// to the reference node. Columns j with p_j ≤ p_ref are zero.
+    pub(super) fn film_jacobian(&mut self, prob: &FilmProblem<'_>, p: &[f64]) -> bool {
+        let n = self.film.len();
+        let p_ref = prob.p_top_pa.min(prob.p_bot_pa);
+        let c = self.blend / self.film.composite_modulus_pa();
+        let mut hmat = std::mem::take(&mut self.hmat);
+        for i in 0..n {
+            let row = self.gref_row(i);
+            let out = &mut hmat[i * n..(i + 1) * n];
+            for j in 0..n {
+                out[j] = if p[j] > p_ref { c * row[j] } else { 0.0 };
+            }
+        }
+        self.hmat = hmat;
+        self.asp_nodes.clear();
+        self.asp_slope.clear();
+        let Some(asp) = self.film.asperity().copied() else {
+            return true;
+        };
+        for j in 0..n {
+            let d = asp.at(self.h[j]).dpressure_dh;
+            if d != 0.0 {
+                self.asp_nodes.push(j);
+                self.asp_slope.push(d);
+            }
+        }
+        let m = self.asp_nodes.len();
+        if m == 0 || c == 0.0 {
+            self.asp_nodes.clear();
+            return true;
+        }
+        let nodes = std::mem::take(&mut self.asp_nodes);
+        let slope = std::mem::take(&mut self.asp_slope);
+        let mut mat = std::mem::take(&mut self.asp_lu.a);
+        mat.clear();
+        mat.resize(m * m, 0.0);
+        // Zᵀ (m × n, column-major): Z_ik = C G̃_{i,A_k} Q_k.
+        let mut zt = vec![0.0; m * n];
+        for i in 0..n {
+            let row = self.gref_row(i);
+            for (k, &l) in nodes.iter().enumerate() {
+                zt[i * m + k] = c * row[l] * slope[k];
+            }
+        }
+        for (bi, &i) in nodes.iter().enumerate() {
+            for bj in 0..m {
+                mat[bj * m + bi] = f64::from(u8::from(bi == bj)) - zt[i * m + bj];
+            }
+        }
+        self.asp_lu.a = mat;
+        self.asp_lu.m = m;
+        self.asp_nodes = nodes;
+        self.asp_slope = slope;
+        if !self.asp_lu.factor() {
+            return false;
+        }
+        // Y (m × n, column-major) from the rows A of C G̃ Q_p.
+        let mut y = vec![0.0; m * n];
+        for j in 0..n {
+            for (k, &i) in self.asp_nodes.iter().enumerate() {
+                y[j * m + k] = self.hmat[i * n + j];
+            }
+        }
+        self.asp_lu.solve_many(&mut y, n);
+        // The row-major dh/dp is its transpose column-major: Hᵀ += Yᵀ Zᵀ.
+        let ht = MatMut::from_column_major_slice_mut(&mut self.hmat[..n * n], n, n);
+        let yt = MatRef::from_column_major_slice(&y, m, n).transpose();
+        let ztm = MatRef::from_column_major_slice(&zt, m, n);
+        matmul(ht, Accum::Add, yt, ztm, 1.0, Par::Seq);
+        self.xs.resize(n, 0.0);
+        // Keep Zᵀ for the film shift.
+        self.zt = zt;
+        true
+    }
+
+    /// x = (I − C G̃ Q_h)⁻¹ 1: the film's direct change with the clearance
+    /// at fixed pressure (1 without asperity contact), into `xs`
+    /// (after `film_jacobian`, whose asperity LU and Zᵀ it uses).
+    pub(super) fn film_shift(&mut self) -> bool {
+        let n = self.film.len();
+        self.xs.iter_mut().for_each(|v| *v = 1.0);
+        let m = self.asp_nodes.len();
+        if m == 0 || self.blend == 0.0 {
+            return true;
+        }
+        // x = 1 + Z x_A, (I − Z_AA) x_A = 1_A.
+        let mut xa = vec![1.0; m];
+        self.asp_lu.solve(&mut xa);
+        for i in 0..n {
+            let z = &self.zt[i * m..(i + 1) * m];
+            self.xs[i] = 1.0 + dot(z, &xa);
+        }
+        true
+    }
+}

@@ -1,0 +1,278 @@
+//! Elastic surfaces in the film solve (elastohydrodynamics): the local
+//! deflection δ of ring face and liner, solved together with the
+//! piezo-viscous Reynolds equation and Swift–Stieber cavitation.
+//!
+//! # Equations
+//!
+//! ```text
+//! δ_i = (1/E') Σ_j G_ij q_j        (δ(x_i) − δ(x_apex), plane-strain half-spaces)
+//! h_i = h_m,i + s (δ_i − δ_k) − (h_m,k − min h_m),   k = argmin (h_m + s δ)
+//! q   = max(p − p_ref, 0) + p_a(h),   p_ref = min(P_top, P_bot)
+//! ```
+//!
+//! with G the influence matrix of the half-space kernel ([`ElasticFilm`],
+//! Johnson, *Contact Mechanics*, §2.2), h_m = c + h_s the undeformed film
+//! and s ∈ [0, 1] the compliance blend below. The additive constant of δ
+//! is taken into the clearance so that **the smallest film stays c** (the
+//! film at the profile's apex for rigid surfaces, where both coincide).
+//! Not the film at the apex: under load the contact flattens and the apex
+//! film is no longer the thinnest (a squeeze film forms a dimple; a
+//! sliding one its exit constriction); computed along a load sweep the apex
+//! film passes through a minimum and thickens again (an 81-node ring film
+//! at 0.146 m/s and a fixed squeeze rate: 1.03e−7 m at ≈ 7.5 kN/m), so a
+//! given apex film would carry two loads or none, while the smallest film
+//! falls with the load far further. The deforming pressure q is
+//! - the film pressure in excess of the lower edge pressure (the elastic
+//!   pressure reference): the gas at min(P_top, P_bot) surrounds the ring
+//!   and loads the liner beyond the face too, and a uniform load on a
+//!   half-space moves its surface uniformly, which the clearance absorbs
+//!   (the part of P_top − P_bot acting beyond the face is not modelled);
+//!   clamped at zero where the film has cavitated below it;
+//! - plus the Greenwood–Tripp asperity pressure at the local deformed film,
+//!   so that as λ → 0 the asperities carry their share of the load and
+//!   deform the surfaces too (load sharing).
+//!
+//! The squeeze term keeps the uniform ∂h/∂t of the clearance: the rate of
+//! change of the deflection relative to the thinnest node is neglected
+//! (quasi-static deflection).
+//!
+//! # When the deflection is negligible
+//!
+//! The film enters the Reynolds equation through h³ and the Couette flux
+//! U h/2, so the pressure responds to the *relative* change of the local
+//! film: if r = max_i |δ_i|/h_m,i < ε the load moves by at most ~3ε (h³).
+//! With ε = 1e−3 (`SKIP_RELATIVE_DEFLECTION`) that is ≤ 0.3 %, below the
+//! discretisation error of the default grid (the film-grid criterion is
+//! 0.5 % from N to 2N nodes), so the coupling is skipped and the rigid
+//! solution returned unchanged, bit for bit. The cheap test comes first:
+//! the bound [`ElasticFilm::variation_bound_m`] (from ∫q dx and max q,
+//! O(n)) against ε · min h_m; only if it fails is δ computed (O(n²), the
+//! loaded columns only). Between ε and 2ε the compliance is blended in by a
+//! smoothstep s(r) (0 below ε, 1 above 2ε), so that the load stays a
+//! continuous function of the clearance (a jump would trap a force
+//! balance); the blend's own slope ds/dc is left out of dw/dc (a relative
+//! error of order 10 ε, only there).
+//!
+//! # Weak coupling: Picard iteration on δ
+//!
+//! Where r < `DENSE_RELATIVE_DEFLECTION` (0.15) the film is refreshed from
+//! the current pressure before every Newton step of the rigid-surface
+//! solver (tridiagonal, with the primal–dual active set for cavitation).
+//! The iteration contracts by about 1–3 r per step on the ring films. A
+//! lagged solve (`rheology_iterations = k`) advances the deflection with
+//! the rheology, k steps, for the outer force balance to converge them
+//! together, while r < `LAGGED_RELATIVE_DEFLECTION` (0.05); above it the
+//! deflection is converged within the call. Should the iteration contract
+//! by less than ½ per step, or the film not stay positive, the dense
+//! Newton takes over.
+//!
+//! # Strong coupling: dense Newton
+//!
+//! Newton's method on the coupled system with the full Jacobian (Houpert
+//! & Hamrock, 1986, J. Tribol. 108:411–420, for line contacts):
+//!
+//! ```text
+//! J = ∂F/∂p + (∂F/∂h) (dh/dp),   dh/dp = (I − C G̃ Q_h)⁻¹ C G̃ Q_p,   C = s/E'
+//! ```
+//!
+//! ∂F/∂p the tridiagonal Newton matrix of the rigid solver (piezo-viscous
+//! and compressibility slopes included), ∂F/∂h tridiagonal, G̃ = G − 1 G_k
+//! (the deflection relative to the thinnest node k, held within one Newton
+//! solve so that its equations stay smooth, and the solve repeated should
+//! the thinnest node have moved), Q_p = diag(1 if p_j > p_ref), Q_h =
+//! diag(dp_a/dh) ≤ 0 (only the asperity-contact nodes: a small dense block).
+//! Cavitation is the complementarity p ≥ p_c, F ≥ 0, (p − p_c) F = 0,
+//! solved by semismooth Newton on Φ_i = min(p_i − p_c, F_i/d_i) (d_i the
+//! node's Poiseuille conductance, held along the step, which gives F
+//! pressure units): each step fixes p = p_c where p − p_c ≤ F/d and solves
+//! the dense system on the other nodes (faer's partial-pivot LU), with a
+//! backtracking line search on ½|Φ|² that also keeps the film positive.
+//!
+//! At a fixed clearance this iteration has a small basin in the EHL regime,
+//! where the film hardly depends on the load (h_min ∝ W^−0.128): the
+//! pressure is extremely sensitive to c. Where Newton from the current
+//! pressure fails, the clearance is reached by continuation in the load:
+//! Newton on the bordered system with the load ∫p dx = W prescribed and the
+//! clearance an unknown (the classical EHL formulation, well conditioned;
+//! also offered directly, [`ReynoldsSolver::solve_at_load`]), W stepped so
+//! that the smallest film reaches c (see `load_continuation`), started from
+//! the last solution or, cold, from the weakly coupled solution at a
+//! clearance 2ᵏ c; the last step is a Newton solve at c itself. The squeeze
+//! term at a trial clearance c' is ∂h/∂t + (c' − c) d(∂h/∂t)/dc (exact for
+//! the implicit time discretisations, linear in c). Only solutions with
+//! dw/dc < 0 are returned at a fixed clearance: with the squeeze rate tied
+//! to the clearance the load can pass through a maximum as the contact
+//! widens (its squeeze film then stands thicker, a physical effect of
+//! squeeze EHL), beyond which a load has a solution only at a larger
+//! clearance, on a branch where dw/dc > 0; a clearance-driven force balance
+//! cannot use that branch, a load-prescribed solve can.
+//!
+//! Limit: the wedge term keeps the rigid solver's central differences. In a
+//! contact where the Poiseuille flow vanishes (Hertz pressure ≳ 0.4 GPa
+//! for the EHL line contact of `tests/ehl_pan_hamrock.rs`) they decouple
+//! neighbouring nodes and the Newton iteration stalls; such films are
+//! reported as having no finite solution. Venner & Lubrecht's second-order
+//! upstream scheme would remove the limit (not done: it changes the rigid
+//! results).
+//!
+//! # Sensitivity
+//!
+//! dw_h/dc of the coupled system: J dp = −∂F/∂c with the film's own change
+//! dh/dc = (I − C G̃ Q_h)⁻¹ 1 + (dh/dp) dp (dense: the LU of the last,
+//! converged, step; Picard: the same linear system by fixed-point
+//! iteration with the tridiagonal matrix). A lagged weak solve holds the
+//! deflection instead (an O(r) error of the slope, r < 5 %, which the
+//! outer iteration tolerates). dh/dc per node is kept
+//! ([`ReynoldsSolver::film_sensitivity`]) for the asperity load's slope.
+//!
+//! Sources: Johnson, *Contact Mechanics* (1985), §2.2 (half-space kernel);
+//! Hamrock, Schmid & Jacobson, *Fundamentals of Fluid Film Lubrication*
+//! (2004), ch. 17–18, and Pan & Hamrock (1989), J. Tribol. 111:246–251
+//! (EHL line contact); Venner & Lubrecht, *Multilevel Methods in
+//! Lubrication* (2000), ch. 4–5 (EHL numerics: the coupled line contact,
+//! exact kernel integration over pressure elements, upstream wedge term).
+
+// Negated comparisons are deliberate here: `!(a >= b)` also holds when a
+// value is NaN, which must take the safe branch. The dense Newton step
+// takes the solver state it updates in place as arguments.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+#![allow(clippy::too_many_arguments)]
+#![allow(clippy::type_complexity)]
+
+use super::{FilmError, FilmProblem, FilmSummary, ReynoldsSolver};
+use crate::physics::elastic_film::{apply_rows, dot, ElasticFilm};
+use dense_lu::DenseLu;
+use faer::linalg::matmul::matmul;
+use faer::{Accum, MatMut, MatRef, Par};
+
+mod continuation;
+mod dense_lu;
+mod film;
+mod newton;
+mod sensitivity;
+
+/// Relative film change below which the coupling is skipped (see the
+/// module doc).
+pub(super) const SKIP_RELATIVE_DEFLECTION: f64 = 1e-3;
+/// Largest relative deflection for which a lagged solve advances the
+/// Picard iteration by one step only (it contracts by about 1–3× this per
+/// outer iteration); above it a lagged solve converges the deflection.
+pub(super) const LAGGED_RELATIVE_DEFLECTION: f64 = 5e-2;
+/// Relative deflection from which the coupled system is solved by dense
+/// Newton (the Picard iteration contracts by ≳ 0.3 per step there).
+const DENSE_RELATIVE_DEFLECTION: f64 = 0.15;
+/// Newton steps of a dense solve at the clearance from the current
+/// pressure before the load continuation takes over.
+const MAX_DIRECT_STEPS: usize = 15;
+/// Newton steps of the final dense solve at the clearance.
+const MAX_NEWTON_STEPS: usize = 60;
+/// Newton steps per load step of the continuation before it is shortened.
+const MAX_STAGE_STEPS: usize = 25;
+/// The load continuation ends this close to the clearance (|ln c'/c|);
+/// a Newton solve at the clearance itself finishes.
+const LOAD_CONTINUATION_TOL: f64 = 1e-7;
+/// Convergence of the dense Newton iteration: the last full step, relative
+/// to the pressure scale.
+const NEWTON_TOL: f64 = 1e-10;
+/// Round-off floor: a step below this that no longer shrinks by 3× ends
+/// the iteration (the LU of an ill-conditioned EHL Jacobian stops there).
+const NEWTON_FLOOR: f64 = 1e-8;
+/// Tolerance of the implicit asperity film (relative to the smallest film).
+const FILM_TOL: f64 = 1e-12;
+
+/// The smallest film (m): the clearance, kept by the deflection.
+pub(super) fn min_film(h: &[f64]) -> f64 {
+    h.iter().copied().fold(f64::INFINITY, f64::min)
+}
+
+/// Smoothstep blend of the compliance: 0 for r ≤ ε, 1 for r ≥ 2ε.
+fn blend(r: f64) -> f64 {
+    let t = ((r - SKIP_RELATIVE_DEFLECTION) / SKIP_RELATIVE_DEFLECTION).clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
+}
+
+/// The elastic state of one solver: influence matrix, deformed film and the
+/// work arrays of the coupled solve.
+#[derive(Debug, Clone)]
+pub(super) struct Coupling {
+    pub(super) film: ElasticFilm,
+    /// Deformed film of the last step (m).
+    pub(super) h: Vec<f64>,
+    /// dh_i/dc of the last solve (−).
+    pub(super) dh_dc: Vec<f64>,
+    /// Full-compliance deflection δ_i − δ_apex of the last refresh (m).
+    delta: Vec<f64>,
+    /// Reference node k*: where the deformed film is thinnest.
+    ref_node: usize,
+    /// Hold k* (within one Newton solve, whose equations must stay smooth:
+    /// the thinnest node may hop as the pressure changes).
+    hold_ref: bool,
+    /// G̃ = G − 1 G_{k*} (row-major n × n) for `gref_node`.
+    gref: Vec<f64>,
+    gref_node: usize,
+    /// Deforming pressure q (Pa).
+    q: Vec<f64>,
+    /// Compliance blend s ∈ [0, 1].
+    blend: f64,
+    /// r = max |δ_i| / h_m,i of the last refresh.
+    ratio: f64,
+    /// max |s δ_i| of the last refresh (m).
+    max_defl: f64,
+    /// Whether the last refresh left the film rigid.
+    skipped: bool,
+    /// Whether `h` holds a film (warm start of the asperity pressure).
+    has_film: bool,
+    /// Relative size of the last dense Newton step.
+    last_step: f64,
+    // Dense Newton work.
+    /// dh/dp, row-major n × n.
+    hmat: Vec<f64>,
+    /// ∂F_i/∂h_{i−1}, ∂F_i/∂h_i, ∂F_i/∂h_{i+1}.
+    bl: Vec<f64>,
+    bc: Vec<f64>,
+    br: Vec<f64>,
+    /// Poiseuille conductance of each row (scales F to pressure).
+    dscale: Vec<f64>,
+    /// Cavitated (p = p_c) rows of the current Newton step.
+    act: Vec<bool>,
+    /// Free rows (interior, not cavitated), and each node's index among them.
+    free: Vec<usize>,
+    loc: Vec<usize>,
+    lu: DenseLu,
+    /// Asperity-contact nodes and the LU of I − C G_AA Q_h on them.
+    asp_nodes: Vec<usize>,
+    asp_slope: Vec<f64>,
+    asp_lu: DenseLu,
+    dp: Vec<f64>,
+    p_save: Vec<f64>,
+    h_save: Vec<f64>,
+    work: Vec<f64>,
+    work2: Vec<f64>,
+    /// Zᵀ of the last `film_jacobian` (asperity nodes × n).
+    zt: Vec<f64>,
+    /// One row of the dense Jacobian.
+    jrow: Vec<f64>,
+    /// dh/dc at fixed pressure of the last `film_shift`.
+    xs: Vec<f64>,
+    /// Undeformed film at the trial clearance of a load-prescribed solve.
+    h0s: Vec<f64>,
+    /// Trial clearance minus the given one (m), load-prescribed solves.
+    shift: f64,
+    /// Prescribed load of the last load-prescribed solve (N/m) and
+    /// d ln c/d ln W there.
+    load_w: f64,
+    sigma: f64,
+    /// The last solution: pressure, clearance and load (warm start of the
+    /// load continuation).
+    sol_p: Vec<f64>,
+    sol_c: Option<f64>,
+    sol_w: f64,
+}
+
+/// What a dense Newton solve holds fixed: the clearance (the problem as
+/// given), or the load, with the clearance an unknown (`Coupling::shift`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum Mode {
+    Clearance,
+    Load(f64),
+}
