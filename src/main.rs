@@ -5,7 +5,7 @@
 #[cfg(target_arch = "wasm32")]
 fn main() {
     #[cfg(feature = "gui")]
-    ringlab::app::web::start();
+    ringlab::app::platform::web::start();
 }
 
 #[cfg(not(target_arch = "wasm32"))]

@@ -54,7 +54,7 @@ fn a_bad_value_is_marked_and_never_run() {
 
 #[test]
 fn load_a_preset_and_reset_it() {
-    let text = ringlab::app::presets::EMBEDDED[0]
+    let text = ringlab::app::platform::presets::EMBEDDED[0]
         .1
         .replace("speed_rpm = 2000", "speed_rpm = 3500");
     let app = ExplorerApp::with_preset("custom.toml", &text, "presets".into()).expect("parses");

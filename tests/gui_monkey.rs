@@ -87,7 +87,7 @@ fn check(h: &egui_kittest::Harness<'_, ringlab::app::ExplorerApp>, step: usize) 
 
 #[test]
 fn thousands_of_random_events_leave_a_consistent_app() {
-    ringlab::app::dialogs::set_dialogs_enabled(false);
+    ringlab::app::platform::dialogs::set_dialogs_enabled(false);
     let dir = tempfile::tempdir().expect("tempdir");
     let mut app = coarse_app();
     app.export.dir = dir.path().display().to_string();

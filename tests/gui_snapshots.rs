@@ -63,7 +63,10 @@ fn main_views() {
     app.modes_view.animate = false;
     let mut h = view(app, [900.0, 520.0], |ui, app| {
         egui::CentralPanel::default().show(ui, |ui| {
-            let data = app.editor.params().map(ringlab::app::modes::compute_modes);
+            let data = app
+                .editor
+                .params()
+                .map(ringlab::app::views::modes::compute_modes);
             app.modes_view.ui(ui, data.as_ref(), 0.0);
         });
     });

@@ -1,7 +1,7 @@
 //! The layering rule of docs/architecture.md: no two modules of `src/`
 //! import each other, directly or round a loop. The test reads the sources,
 //! takes every `crate::a::b` path and every `super::x` path to a sibling
-//! (comments left out) as an edge from the module to the module it names,
+//! or `super::x::y` to a sibling's child (comments left out) as an edge from the module to the module it names,
 //! and looks for a cycle in that graph (depth-first search). A module's
 //! own `mod.rs` (its parent) and its children are not edges: they are the
 //! tree, not imports.
@@ -80,18 +80,25 @@ fn edges(mods: &BTreeMap<String, String>) -> BTreeMap<String, BTreeSet<String>> 
             {
                 continue;
             }
-            let (o_parent, short) = other.rsplit_once("::").unwrap_or(("", other));
             let mut hit = names(code, &format!("crate::{other}"));
-            if o_parent == parent {
-                hit |= names(code, &format!("super::{short}"));
+            // `super::x` (a sibling) or `super::x::y` (a sibling's child):
+            // the path of `other` below this module's parent.
+            let below_parent = if parent.is_empty() {
+                Some(other.as_str())
+            } else {
+                other.strip_prefix(&format!("{parent}::"))
+            };
+            if let Some(rel) = below_parent {
+                hit |= names(code, &format!("super::{rel}"));
                 // `use super::{a, b::C}`
                 let mut from = 0;
                 while let Some(i) = code[from..].find("super::{") {
                     let start = from + i + "super::{".len();
                     let end = code[start..].find('}').map_or(code.len(), |j| start + j);
-                    hit |= code[start..end]
-                        .split(',')
-                        .any(|item| item.trim().split("::").next() == Some(short));
+                    hit |= code[start..end].split(',').any(|item| {
+                        let item = item.trim();
+                        item == rel || item.starts_with(&format!("{rel}::"))
+                    });
                     from = end;
                 }
             }
@@ -157,8 +164,8 @@ fn no_module_imports_itself_round_a_loop() {
     assert!(mods.len() > 50, "read {} modules", mods.len());
     let g = edges(&mods);
     // The reader finds real imports (so that an empty graph cannot pass).
-    assert!(g["app::state"].contains("app::export"));
-    assert!(g["app::runner"].contains("app::job"));
+    assert!(g["app::state"].contains("app::views::export"));
+    assert!(g["app::run::runner"].contains("app::run::job"));
     assert!(g["preset::validate"].contains("preset::checker"));
     if let Some(c) = find_cycle(&g) {
         panic!("import cycle: {}", c.join(" → "));

@@ -13,11 +13,11 @@
 mod gui_common;
 
 use eframe::egui_wgpu::{self, wgpu};
-use ringlab::app::colormap::viridis;
-use ringlab::app::ring3d::camera::OrbitCamera;
-use ringlab::app::ring3d::mesh::Mesh;
-use ringlab::app::ring3d::render::{scene_samples, Ring3dRenderer, SceneFrame};
-use ringlab::app::ring3d::scene::{self, ColourBy, DrawnRing, Scale};
+use ringlab::app::views::colormap::viridis;
+use ringlab::app::views::ring3d::camera::OrbitCamera;
+use ringlab::app::views::ring3d::mesh::Mesh;
+use ringlab::app::views::ring3d::render::{scene_samples, Ring3dRenderer, SceneFrame};
+use ringlab::app::views::ring3d::scene::{self, ColourBy, DrawnRing, Scale};
 use ringlab::model::{FieldFrame, Params};
 use std::sync::Arc;
 
@@ -356,7 +356,7 @@ fn ring_renders_with_gap_and_colour_map() {
     }
 
     // 4. a mode shape moves the ring
-    let modes = ringlab::app::modes::compute_modes(&p).expect("modes");
+    let modes = ringlab::app::views::modes::compute_modes(&p).expect("modes");
     let plain = DrawnRing::new(&p, &[]);
     let rest = render(
         &rs,
@@ -392,7 +392,7 @@ fn ring_renders_with_gap_and_colour_map() {
 #[test]
 fn ring3d_panel_snapshot() {
     let rs = render_state();
-    assert!(ringlab::app::ring3d::install(Some(&rs)));
+    assert!(ringlab::app::views::ring3d::install(Some(&rs)));
     let mut app = gui_common::app_with_result();
     app.ring3d.gpu = true;
     app.timeline.angle_deg = 8.0;
@@ -413,7 +413,7 @@ fn ring3d_panel_snapshot() {
 fn modes_button_and_mouse_drive_the_3d_view() {
     use egui::{Event, Modifiers, PointerButton, Pos2};
     use egui_kittest::kittest::Queryable;
-    use ringlab::app::ring3d::Show;
+    use ringlab::app::views::ring3d::Show;
     use ringlab::app::Tab;
 
     let mut app = gui_common::app_with_result();
@@ -472,6 +472,6 @@ fn modes_button_and_mouse_drive_the_3d_view() {
     h.run_steps(2);
     assert_eq!(
         h.state().ring3d.camera,
-        ringlab::app::ring3d::camera::OrbitCamera::overview()
+        ringlab::app::views::ring3d::camera::OrbitCamera::overview()
     );
 }

@@ -1,43 +1,23 @@
 //! The explorer (feature `gui`): an eframe app over the cycle stepper, on
-//! the desktop and, built for wasm32, in the browser ([`web`]). Data flows
-//! one way: the parameter panel builds validated
-//! [`crate::model::Params`], the [`runner`] drives the stepper ([`job`]) on
-//! a background thread (on the web: in ~10 ms slices per frame) and streams
-//! frames back, and the views only read the results they are given (no view
-//! calls the solver). [`files`] opens and writes files (native dialogs, or
-//! the browser's pick and download); [`status`] is the app's state as JSON.
+//! the desktop and, built for wasm32, in the browser
+//! ([`platform::web`]). Data flows one way: the parameter panel builds
+//! validated [`crate::model::Params`], the runner drives the stepper
+//! ([`run`]) on a background thread (on the web: in ~10 ms slices per
+//! frame) and streams frames back, and the [`views`] only read the results
+//! they are given (no view calls the solver). [`platform`] opens and writes
+//! files (native dialogs, or the browser's pick and download) and holds the
+//! embedded presets; [`state`] holds the app and its layout.
 //!
-//! One file per view: [`params_panel`], [`runner`], [`cycle_plots`],
-//! [`timeline`], [`schematic`], [`polar`], [`fields`], [`modes`],
-//! [`compare`], [`export`], [`ring3d`] (the 3D ring, wgpu),
-//! [`conform_plot`] (the ring's static fit to the bore); [`state`] holds
-//! the app and its layout.
+//! Grouped by role: [`run`] (job protocol, runner, results, status),
+//! [`views`] (one file per view), [`platform`] (files, presets, web) and
+//! [`state`] (the app).
 
-pub mod colormap;
-pub mod compare;
-pub mod conform_plot;
-pub mod cycle_plots;
-#[cfg(not(target_arch = "wasm32"))]
-pub mod dialogs;
-pub mod export;
-pub mod fields;
-pub mod files;
-pub mod job;
-pub mod modes;
-pub mod params_panel;
-pub mod polar;
-pub mod presets;
-pub mod ring3d;
-pub mod run_result;
-pub mod runner;
-pub mod schematic;
+pub mod platform;
+pub mod run;
 pub mod state;
-pub mod status;
-pub mod timeline;
-#[cfg(target_arch = "wasm32")]
-pub mod web;
+pub mod views;
 
-pub use run_result::RunResult;
+pub use run::run_result::RunResult;
 pub use state::{ExplorerApp, Tab};
 
 /// Opens the explorer window on the default preset (or the saved state).

@@ -2,18 +2,18 @@
 //! runner, advances the timeline and lays out the toolbar, the parameters
 //! panel, the timeline bar and the selected tab.
 
-use super::compare::{Compare, CompareAction, KeptSave, SweepState};
-use super::cycle_plots::cycle_plots_ui;
-use super::export::{self, ExportAction, ExportState};
-use super::fields::{field_map_ui, profile_ui, FieldKind};
-use super::job::{JobKind, RunMsg};
-use super::modes::{compute_modes, ModesData, ModesView};
-use super::params_panel::{with_value, EditorSave, ParamEditor};
-use super::presets::{list_presets, PresetEntry};
-use super::ring3d::{Ring3dData, Ring3dView};
-use super::run_result::RunResult;
-use super::runner::Runner;
-use super::timeline::Timeline;
+use super::platform::presets::{list_presets, PresetEntry};
+use super::run::job::{JobKind, RunMsg};
+use super::run::run_result::RunResult;
+use super::run::runner::Runner;
+use super::views::compare::{Compare, CompareAction, KeptSave, SweepState};
+use super::views::cycle_plots::cycle_plots_ui;
+use super::views::export::{self, ExportAction, ExportState};
+use super::views::fields::{field_map_ui, profile_ui, FieldKind};
+use super::views::modes::{compute_modes, ModesData, ModesView};
+use super::views::params_panel::{with_value, EditorSave, ParamEditor};
+use super::views::ring3d::{Ring3dData, Ring3dView};
+use super::views::timeline::Timeline;
 use crate::figures::cycle_spec::{cycle_specs, PlotSpec, Rgba, Source};
 use crate::model::{CycleResult, Frame, Params};
 use egui::{Color32, RichText, Vec2};
@@ -231,9 +231,9 @@ impl ExplorerApp {
         Ok(app)
     }
 
-    /// What the machine-readable status reports (`super::status`).
-    pub fn status_view(&self) -> super::status::StatusView<'_> {
-        super::status::StatusView {
+    /// What the machine-readable status reports (`super::run::status`).
+    pub fn status_view(&self) -> super::run::status::StatusView<'_> {
+        super::run::status::StatusView {
             running: self.runner.is_running(),
             fraction: self.runner.fraction,
             cycle: self.runner.cycle,
@@ -324,7 +324,7 @@ impl ExplorerApp {
 
     fn start_sweep(&mut self, ctx: Option<egui::Context>) {
         let sw = &self.compare.sweep;
-        let values = match super::compare::parse_values(&sw.values_text) {
+        let values = match super::views::compare::parse_values(&sw.values_text) {
             Ok(v) => v,
             Err(e) => {
                 self.compare.sweep.error = Some(e);
@@ -656,7 +656,9 @@ impl eframe::App for ExplorerApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         self.show(ui);
         #[cfg(target_arch = "wasm32")]
-        super::web::publish_status(super::status::status_json(&self.status_view()).to_string());
+        super::platform::web::publish_status(
+            super::run::status::status_json(&self.status_view()).to_string(),
+        );
     }
 
     /// On the web eframe saves only on this interval and when the page

@@ -96,12 +96,16 @@ impl ExplorerApp {
         let Some(run) = self.result.clone() else {
             ui.label("No result yet: press Run.");
             let w = ui.available_width().min(640.0);
-            crate::app::conform_plot::bore_fit_ui(ui, self.editor.params(), Vec2::new(w, 240.0));
+            crate::app::views::conform_plot::bore_fit_ui(
+                ui,
+                self.editor.params(),
+                Vec2::new(w, 240.0),
+            );
             return;
         };
         let r = &run.result;
         let frame = self.timeline.frame(&r.frames).copied();
-        let field = crate::app::timeline::nearest_index(
+        let field = crate::app::views::timeline::nearest_index(
             r.fields.iter().map(|f| f.crank_deg),
             self.timeline.angle_deg,
         )
@@ -115,7 +119,7 @@ impl ExplorerApp {
             ui.vertical(|ui| {
                 // Schematic, deflection and the static fit to the bore.
                 let h = (avail.y * 0.36 - 24.0).max(120.0);
-                crate::app::schematic::schematic_ui(
+                crate::app::views::schematic::schematic_ui(
                     ui,
                     &run.params,
                     frame.as_ref(),
@@ -129,7 +133,7 @@ impl ExplorerApp {
                         .text("Deflection ×"),
                 );
                 let defl: Vec<f32> = field.map(|f| f.deflection_m.clone()).unwrap_or_default();
-                crate::app::polar::polar_ui(
+                crate::app::views::polar::polar_ui(
                     ui,
                     &r.stations_theta_rad,
                     &defl,
@@ -138,7 +142,7 @@ impl ExplorerApp {
                     Vec2::new(left_w, h),
                 );
                 let fit_h = (ui.available_height() - 8.0).max(140.0);
-                crate::app::conform_plot::bore_fit_ui(
+                crate::app::views::conform_plot::bore_fit_ui(
                     ui,
                     self.editor.params(),
                     Vec2::new(left_w, fit_h),

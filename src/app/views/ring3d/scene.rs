@@ -7,8 +7,8 @@
 //! same factor where the bore is).
 
 use super::mesh::{arc_theta, liner_mesh, ring_mesh, Mesh, RingShape};
-use crate::app::colormap::viridis;
-use crate::app::modes::ModesData;
+use crate::app::views::colormap::viridis;
+use crate::app::views::modes::ModesData;
 use crate::model::{FieldFrame, Params};
 
 /// The smallest drawn end gap (rad): a closed gap of a few tenths of a

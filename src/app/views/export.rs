@@ -7,7 +7,7 @@
 //! the files are browser downloads and PNG export is absent (resvg is
 //! native-only).
 
-use super::run_result::RunResult;
+use crate::app::run::run_result::RunResult;
 use crate::figures::cycle_spec::PlotSpec;
 use crate::model::CycleResult;
 use crate::output::{cycle_csv, fields_csv, summary_json, write_atomic};
@@ -211,7 +211,7 @@ impl ExportState {
                 .button("Choose…")
                 .on_hover_text("pick the output directory")
                 .clicked()
-                && super::dialogs::dialogs_enabled()
+                && crate::app::platform::dialogs::dialogs_enabled()
             {
                 if let Some(d) = rfd::FileDialog::new()
                     .set_directory(&self.dir)

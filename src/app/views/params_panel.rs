@@ -5,7 +5,7 @@
 //! ([`crate::preset::to_params_with`]) rejects, is marked red with the
 //! message next to it, and the run is refused until it is fixed.
 
-use super::presets::{read_data_file, PresetEntry};
+use crate::app::platform::presets::{read_data_file, PresetEntry};
 use crate::model::Params;
 use crate::preset::{parse_preset, to_params_with, LoadedPreset, PresetError, PresetFile};
 use egui::{Color32, RichText};
@@ -165,7 +165,7 @@ pub struct EditorSave {
 
 impl Default for EditorSave {
     fn default() -> Self {
-        let e = super::presets::default_entry();
+        let e = crate::app::platform::presets::default_entry();
         Self {
             label: e.label(),
             base_dir: e.base_dir(),

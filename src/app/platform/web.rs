@@ -6,7 +6,7 @@
 //! picked and dropped files arrive in an inbox the app drains each frame
 //! ([`take_files`]).
 
-use super::ExplorerApp;
+use crate::app::ExplorerApp;
 use std::cell::RefCell;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;

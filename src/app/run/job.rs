@@ -288,7 +288,7 @@ mod tests {
     use super::*;
 
     fn default_params() -> Params {
-        let (name, text) = crate::app::presets::EMBEDDED[0];
+        let (name, text) = crate::app::platform::presets::EMBEDDED[0];
         let lp = crate::preset::parse_preset(name, text, "presets".into(), &[])
             .expect("the embedded default preset parses");
         crate::preset::to_params(&lp).expect("the embedded default preset is valid")

@@ -15,27 +15,27 @@ pub const DEFAULT_PRESET: &str = "crf450r_motored.toml";
 pub const EMBEDDED: &[(&str, &str)] = &[
     (
         "crf450r_motored.toml",
-        include_str!("../../presets/crf450r_motored.toml"),
+        include_str!("../../../presets/crf450r_motored.toml"),
     ),
     (
         "crf450r_motored_distorted.toml",
-        include_str!("../../presets/crf450r_motored_distorted.toml"),
+        include_str!("../../../presets/crf450r_motored_distorted.toml"),
     ),
     (
         "crf450r_fired_3000.toml",
-        include_str!("../../presets/crf450r_fired_3000.toml"),
+        include_str!("../../../presets/crf450r_fired_3000.toml"),
     ),
     (
         "crf450r_fired_4000.toml",
-        include_str!("../../presets/crf450r_fired_4000.toml"),
+        include_str!("../../../presets/crf450r_fired_4000.toml"),
     ),
     (
         "crf450r_fired_5000.toml",
-        include_str!("../../presets/crf450r_fired_5000.toml"),
+        include_str!("../../../presets/crf450r_fired_5000.toml"),
     ),
     (
         "crf450r_fired_6000.toml",
-        include_str!("../../presets/crf450r_fired_6000.toml"),
+        include_str!("../../../presets/crf450r_fired_6000.toml"),
     ),
 ];
 

@@ -7,7 +7,7 @@
 #[cfg(not(target_arch = "wasm32"))]
 use super::dialogs::dialogs_enabled;
 use super::presets::PresetEntry;
-use super::state::ExplorerApp;
+use crate::app::state::ExplorerApp;
 
 impl ExplorerApp {
     /// Opens a preset or a pressure trace the user gave by name
@@ -39,7 +39,7 @@ impl ExplorerApp {
 #[cfg(not(target_arch = "wasm32"))]
 impl ExplorerApp {
     /// `Load…`: a native dialog, then the file.
-    pub(super) fn open_preset_dialog(&mut self) {
+    pub(in crate::app) fn open_preset_dialog(&mut self) {
         if !dialogs_enabled() {
             return self.say("file dialogs are off", true);
         }
@@ -52,7 +52,7 @@ impl ExplorerApp {
     }
 
     /// `Import pressure CSV…`: a native dialog, then the file.
-    pub(super) fn import_pressure_dialog(&mut self) {
+    pub(in crate::app) fn import_pressure_dialog(&mut self) {
         if !dialogs_enabled() {
             return self.say("file dialogs are off", true);
         }
@@ -68,7 +68,7 @@ impl ExplorerApp {
     }
 
     /// `Save…`: the current parameters as a preset file.
-    pub(super) fn save_preset_dialog(&mut self) {
+    pub(in crate::app) fn save_preset_dialog(&mut self) {
         if !dialogs_enabled() {
             return self.say("file dialogs are off", true);
         }
@@ -87,7 +87,7 @@ impl ExplorerApp {
     }
 
     /// Files dropped on the window.
-    pub(super) fn handle_dropped(&mut self, ctx: &egui::Context) {
+    pub(in crate::app) fn handle_dropped(&mut self, ctx: &egui::Context) {
         let dropped = ctx.input(|i| i.raw.dropped_files.clone());
         for f in dropped {
             let path = f.path().to_path_buf();
@@ -106,10 +106,14 @@ impl ExplorerApp {
     }
 
     /// Writes the export files into `dir` (atomically), saying what it wrote.
-    pub(super) fn write_files(&mut self, dir: &std::path::Path, files: &[(String, Vec<u8>)]) {
+    pub(in crate::app) fn write_files(
+        &mut self,
+        dir: &std::path::Path,
+        files: &[(String, Vec<u8>)],
+    ) {
         let mut written = Vec::new();
         for (name, bytes) in files {
-            match super::export::write_file(dir, name, bytes) {
+            match crate::app::views::export::write_file(dir, name, bytes) {
                 Ok(p) => written.push(p.display().to_string()),
                 Err(e) => return self.say(e, true),
             }
@@ -131,17 +135,17 @@ impl ExplorerApp {
     }
 
     /// `Load…`: the browser's file picker; the file comes in a later frame.
-    pub(super) fn open_preset_dialog(&mut self) {
+    pub(in crate::app) fn open_preset_dialog(&mut self) {
         self.picker(".toml", super::web::FileUse::Preset);
     }
 
     /// `Import pressure CSV…`: the browser's file picker.
-    pub(super) fn import_pressure_dialog(&mut self) {
+    pub(in crate::app) fn import_pressure_dialog(&mut self) {
         self.picker(".csv,text/csv", super::web::FileUse::Pressure);
     }
 
     /// `Save…`: the current parameters downloaded as `preset.toml`.
-    pub(super) fn save_preset_dialog(&mut self) {
+    pub(in crate::app) fn save_preset_dialog(&mut self) {
         let text = self.editor.toml_text();
         match super::web::download("preset.toml", "application/toml", text.as_bytes()) {
             Ok(()) => self.say("preset.toml downloaded", false),
@@ -151,7 +155,7 @@ impl ExplorerApp {
 
     /// Files dropped on the page (read by the browser, then [`Self::take_web_files`])
     /// and files the pickers have read.
-    pub(super) fn handle_dropped(&mut self, ctx: &egui::Context) {
+    pub(in crate::app) fn handle_dropped(&mut self, ctx: &egui::Context) {
         for f in ctx.input(|i| i.raw.dropped_files.clone()) {
             super::web::read_dropped(f);
         }
@@ -187,7 +191,11 @@ impl ExplorerApp {
     }
 
     /// Export files as browser downloads (`dir` is the desktop's only).
-    pub(super) fn write_files(&mut self, _dir: &std::path::Path, files: &[(String, Vec<u8>)]) {
+    pub(in crate::app) fn write_files(
+        &mut self,
+        _dir: &std::path::Path,
+        files: &[(String, Vec<u8>)],
+    ) {
         for (name, bytes) in files {
             if let Err(e) = super::web::download(name, super::web::mime_of(name), bytes) {
                 return self.say(e, true);
