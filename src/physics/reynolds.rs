@@ -65,6 +65,9 @@
 
 mod elastic;
 mod iteration;
+pub mod mass_conserving;
+
+pub use mass_conserving::MassConserving;
 
 use super::asperity::PreparedAsperity;
 use super::elastic_film::ElasticFilm;
@@ -197,6 +200,9 @@ pub struct ReynoldsSolver {
     have_pressure: bool,
     /// The elastic coupling, when the surfaces deform.
     elastic: Option<Box<elastic::Coupling>>,
+    /// Mass-conserving cavitation (its film-fraction state), instead of
+    /// Swift–Stieber.
+    mass_conserving: Option<Box<MassConserving>>,
 }
 
 /// Largest number of primal–dual active-set steps per linear solve.
@@ -294,6 +300,7 @@ impl ReynoldsSolver {
             res: vec![0.0; n],
             have_pressure: false,
             elastic: None,
+            mass_conserving: None,
         }
     }
 
@@ -376,6 +383,26 @@ impl ReynoldsSolver {
         &self.film_fraction
     }
 
+    /// Mass-conserving cavitation (Elrod–Adams, [`mass_conserving`]) with
+    /// the oil supply `supply_m` on the liner ahead of the ring (None:
+    /// flooded), starting from a full film; `on = false`: Swift–Stieber.
+    /// Rigid surfaces only: the elastic coupling is not used while it is
+    /// on.
+    pub fn set_mass_conserving(&mut self, on: bool, supply_m: Option<f64>) {
+        self.mass_conserving = on.then(|| Box::new(MassConserving::new(self.n, supply_m)));
+    }
+
+    /// The mass-conserving film's state, if that model is on.
+    pub fn mass_conserving(&self) -> Option<&MassConserving> {
+        self.mass_conserving.as_deref()
+    }
+
+    /// The mass-conserving film's state, to set its time step or commit a
+    /// step.
+    pub fn mass_conserving_mut(&mut self) -> Option<&mut MassConserving> {
+        self.mass_conserving.as_deref_mut()
+    }
+
     /// Forgets the warm start (active set, last pressure and deflection).
     pub fn reset(&mut self) {
         self.active.iter_mut().for_each(|a| *a = false);
@@ -417,6 +444,13 @@ impl ReynoldsSolver {
 
     /// Solves the film problem; the pressure field stays in the solver.
     pub fn solve(&mut self, prob: &FilmProblem<'_>) -> Result<FilmSummary, FilmError> {
+        if let Some(mut mc) = self.mass_conserving.take() {
+            self.p[0] = prob.p_top_pa;
+            self.p[self.n - 1] = prob.p_bot_pa;
+            let r = self.solve_mass_conserving(prob, &mut mc);
+            self.mass_conserving = Some(mc);
+            return r;
+        }
         let warm = self.have_pressure || self.active.iter().any(|&a| a);
         match self.solve_from_current(prob) {
             Ok(s) => Ok(s),

@@ -1,0 +1,417 @@
+//! Mass-conserving cavitation (Jakobsson–Floberg–Olsson, in Elrod and
+//! Adams' film-fraction form) on the rigid-surface film (docs/model.md
+//! §12.5).
+//!
+//! # Equations
+//!
+//! Unknowns: the pressure p ≥ p_c and the film fraction θ ∈ [0, 1] at every
+//! node, with (p − p_c)(1 − θ) = 0 (a node is full, θ = 1, or cavitated,
+//! p = p_c), and per control volume V_i (the finite volumes of the
+//! Swift–Stieber solver)
+//!
+//! ```text
+//! R_i = F_{i+½} − F_{i−½} + V_i ρ_i (θ_i h_i − θ_i⁰ h_i⁰)/Δt = 0
+//! F_{i+½} = −k_{i+½} (p_{i+1} − p_i) + (U/2) (ρh)_{i+½} θ_up(i+½)
+//! ```
+//!
+//! k = ρ h̄³/(12 η Δx) the face conductance, θ_up the film fraction of the
+//! face's upstream node (first-order upwind in θ only), θ⁰ the film fraction
+//! at the end of the last accepted step and h⁰ = h − Δt ∂h/∂t the film
+//! there (backward Euler). Where every node is full (θ = θ⁰ = 1) these are
+//! the Swift–Stieber solver's equations term for term, so a flooded film
+//! that never reforms has that solver's pressure.
+//!
+//! # Solution
+//!
+//! For a given partition into full nodes (unknown p) and cavitated nodes
+//! (unknown θ) the equations are linear and tridiagonal in the mixed
+//! unknowns (row i involves nodes i − 1, i and i + 1 only), solved
+//! exactly by the Thomas algorithm; the partition is then updated (a full
+//! node with p < p_c cavitates, a cavitated node with θ > 1 fills) until it
+//! no longer changes, so rupture and reformation come out of the solution.
+//! The piezo-viscous rheology (η, ρ at the nodes) is a fixed point around
+//! that, converged in every solve.
+//!
+//! # Starvation
+//!
+//! With an oil supply h_oil on the liner ahead of the ring, the inlet edge
+//! node (upstream: the top edge for U > 0) has θ = min(1, h_oil/h_edge),
+//! so the inflow is (U/2) ρ h_oil per unit length instead of a flooded
+//! (U/2) ρ h_edge (PHYSICS §12.5: θ_f h = h_oil at the inlet edge).
+//!
+//! Source: Elrod and Adams (1974), "A computer program for cavitation and
+//! starvation problems"; Giacopini, Fowell, Dini and Strozzi (2010),
+//! J. Tribol. 132:041702 (the complementarity form); Ausas, Jai and Buscaglia
+//! (2009), J. Tribol. 131:031702 (upwinding of the film fraction).
+
+use super::{FilmError, FilmProblem, FilmSummary, ReynoldsSolver, MAX_ACTIVE_SET_STEPS};
+
+/// Rheology fixed-point iterations of one mass-conserving solve.
+const MAX_RHEOLOGY_ITERATIONS: usize = 200;
+/// The rheology has converged when the pressure moves by less than this
+/// fraction of the pressure scale.
+const RHEOLOGY_TOL: f64 = 1e-9;
+/// A cavitated node fills where its θ exceeds 1 by more than this.
+const FILL_TOL: f64 = 1e-12;
+
+/// The state of the mass-conserving film between solves.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MassConserving {
+    /// Oil film on the liner ahead of the ring (m); None: flooded inlet.
+    pub supply_m: Option<f64>,
+    /// Length of the current time step (s).
+    pub dt_s: f64,
+    /// Film fraction at the end of the last accepted step.
+    pub theta_old: Vec<f64>,
+    /// Film fraction of the last solve.
+    pub theta: Vec<f64>,
+    /// Cavitated nodes of the last solve.
+    cav: Vec<bool>,
+    /// Mass flow per unit circumference of the last solve (kg/(m·s)) into
+    /// the film at the top edge, out at the bottom edge, and the rate of
+    /// change of the oil held in the film.
+    pub flow_top_kg_m_s: f64,
+    pub flow_bottom_kg_m_s: f64,
+    pub storage_kg_m_s: f64,
+    /// Inlet edge film fraction of the last solve.
+    pub inlet_fraction: f64,
+    a: Vec<f64>,
+    b: Vec<f64>,
+    c: Vec<f64>,
+    d: Vec<f64>,
+}
+
+impl MassConserving {
+    /// A full film (θ = 1) on `n` nodes, oil supply `supply_m` (None:
+    /// flooded).
+    pub fn new(n: usize, supply_m: Option<f64>) -> Self {
+        Self {
+            supply_m,
+            dt_s: f64::INFINITY,
+            theta_old: vec![1.0; n],
+            theta: vec![1.0; n],
+            cav: vec![false; n],
+            flow_top_kg_m_s: 0.0,
+            flow_bottom_kg_m_s: 0.0,
+            storage_kg_m_s: 0.0,
+            inlet_fraction: 1.0,
+            a: vec![0.0; n],
+            b: vec![0.0; n],
+            c: vec![0.0; n],
+            d: vec![0.0; n],
+        }
+    }
+
+    /// The last solve becomes the state the next step starts from.
+    pub fn commit(&mut self) {
+        self.theta_old.copy_from_slice(&self.theta);
+    }
+
+    /// Relative closure of the last solve's oil balance: (in − out −
+    /// storage) over the largest of the three (0 for no flow).
+    pub fn balance_error(&self) -> f64 {
+        let r = self.flow_top_kg_m_s - self.flow_bottom_kg_m_s - self.storage_kg_m_s;
+        let scale = self
+            .flow_top_kg_m_s
+            .abs()
+            .max(self.flow_bottom_kg_m_s.abs())
+            .max(self.storage_kg_m_s.abs());
+        if scale > 0.0 {
+            (r / scale).abs()
+        } else {
+            0.0
+        }
+    }
+}
+
+impl ReynoldsSolver {
+    /// The mass-conserving film at the problem's film `prob.h_m` (rigid
+    /// surfaces), with the state `mc` (film fraction of the last step, time
+    /// step, supply); see the module doc.
+    pub(super) fn solve_mass_conserving(
+        &mut self,
+        prob: &FilmProblem<'_>,
+        mc: &mut MassConserving,
+    ) -> Result<FilmSummary, FilmError> {
+        let n = self.n;
+        let h = prob.h_m;
+        for (node, &v) in h.iter().enumerate().take(n) {
+            if !(v > 0.0 && v.is_finite()) {
+                return Err(FilmError::NonPositiveFilm { node, h_m: v });
+            }
+        }
+        let p_c = prob.p_cav_pa.min(prob.p_top_pa).min(prob.p_bot_pa);
+        let scale = prob.p_top_pa.abs().max(prob.p_bot_pa.abs()).max(1.0);
+        if !self.have_pressure {
+            for i in 0..n {
+                let t = i as f64 / (n - 1) as f64;
+                self.p[i] = prob.p_top_pa + t * (prob.p_bot_pa - prob.p_top_pa);
+            }
+        }
+        // Inlet edge film fraction (starvation).
+        let u = prob.sliding_m_s;
+        let inlet = if u >= 0.0 { 0 } else { n - 1 };
+        mc.inlet_fraction = match mc.supply_m {
+            Some(s) if u != 0.0 => (s / h[inlet]).clamp(0.0, 1.0),
+            _ => 1.0,
+        };
+        let mut steps = 0;
+        let mut change = 0.0;
+        let mut iterations = 0;
+        for it in 0..MAX_RHEOLOGY_ITERATIONS {
+            iterations = it + 1;
+            self.update_rheology(prob);
+            self.assemble(prob, h, false);
+            let p_before = self.p.clone();
+            steps += self.mixed_active_set(prob, mc, p_c)?;
+            change = self
+                .p
+                .iter()
+                .zip(&p_before)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max)
+                / scale.max(self.p.iter().copied().fold(0.0, f64::max));
+            if !prob.piezo || change < RHEOLOGY_TOL {
+                break;
+            }
+        }
+        if prob.piezo && change >= RHEOLOGY_TOL {
+            return Err(FilmError::RheologyNotConverged { iterations, change });
+        }
+        if self.p.iter().any(|v| !v.is_finite()) {
+            return Err(FilmError::NonFinite);
+        }
+        self.have_pressure = true;
+        self.mass_flows(prob, mc);
+        self.film_fraction.copy_from_slice(&mc.theta);
+        for i in 0..n {
+            self.active[i] = mc.cav[i];
+        }
+        let load = self.integrate(&self.p);
+        let dload = self.mass_conserving_sensitivity(prob, mc);
+        Ok(FilmSummary {
+            load_n_per_m: load,
+            dload_dshift: dload,
+            p_max_pa: self.p.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            cavitated_nodes: mc.cav.iter().filter(|&&c| c).count(),
+            active_set_steps: steps,
+            rheology_iterations: iterations,
+            rheology_change: change,
+            deflection_m: 0.0,
+            elastic_newton_steps: 0,
+        })
+    }
+
+    /// θ at node j: the inlet fraction at the inlet edge, 1 at the other
+    /// edge, the unknown or 1 inside.
+    fn theta_at(mc: &MassConserving, j: usize, n: usize, u: f64) -> f64 {
+        let inlet = if u >= 0.0 { 0 } else { n - 1 };
+        if j == inlet {
+            mc.inlet_fraction
+        } else if j == 0 || j == n - 1 {
+            1.0
+        } else {
+            mc.theta[j]
+        }
+    }
+
+    /// The partition loop: solve the mixed tridiagonal system, move nodes
+    /// between full and cavitated, until the partition holds.
+    fn mixed_active_set(
+        &mut self,
+        prob: &FilmProblem<'_>,
+        mc: &mut MassConserving,
+        p_c: f64,
+    ) -> Result<usize, FilmError> {
+        let n = self.n;
+        let h = prob.h_m;
+        let u2 = 0.5 * prob.sliding_m_s;
+        let upwind_left = prob.sliding_m_s >= 0.0;
+        let dt = mc.dt_s;
+        // Start from the last partition (warm), the edges always full.
+        for step in 1..=MAX_ACTIVE_SET_STEPS {
+            for i in 1..n - 1 {
+                let km = self.k_half[i - 1];
+                let kp = self.k_half[i];
+                let rm = u2 * self.rhoh_half[i - 1];
+                let rp = u2 * self.rhoh_half[i];
+                let vol = self.wgt[i] * self.rho[i];
+                // Time term V ρ (θ h − θ⁰ h⁰)/Δt, h⁰ = h − Δt ∂h/∂t.
+                let (th_coef, th_const) = if dt.is_finite() {
+                    (
+                        vol * h[i] / dt,
+                        -vol * mc.theta_old[i] * (h[i] - dt * prob.squeeze_m_s) / dt,
+                    )
+                } else {
+                    // Steady: only the squeeze of a full film, V ρ ∂h/∂t.
+                    (0.0, vol * prob.squeeze_m_s)
+                };
+                // Coefficients of p_j and θ_j in R_i.
+                let p_coef = [-km, km + kp, -kp];
+                let mut t_coef = [0.0, th_coef, 0.0];
+                if upwind_left {
+                    t_coef[1] += rp;
+                    t_coef[0] -= rm;
+                } else {
+                    t_coef[2] += rp;
+                    t_coef[1] -= rm;
+                }
+                let (mut lo, mut di, mut up, mut rhs) = (0.0, 0.0, 0.0, -th_const);
+                for (slot, j) in [i - 1, i, i + 1].into_iter().enumerate() {
+                    let boundary = j == 0 || j == n - 1;
+                    let coef = if boundary {
+                        // Known p and θ.
+                        rhs -= p_coef[slot] * self.p[j]
+                            + t_coef[slot] * Self::theta_at(mc, j, n, prob.sliding_m_s);
+                        0.0
+                    } else if mc.cav[j] {
+                        rhs -= p_coef[slot] * p_c;
+                        t_coef[slot]
+                    } else {
+                        rhs -= t_coef[slot];
+                        p_coef[slot]
+                    };
+                    match slot {
+                        0 => lo = coef,
+                        1 => di = coef,
+                        _ => up = coef,
+                    }
+                }
+                mc.a[i] = lo;
+                mc.b[i] = di;
+                mc.c[i] = up;
+                mc.d[i] = rhs;
+            }
+            // Thomas on rows 1 … n − 2 (z_0 = z_{n−1} = 0: boundaries are
+            // in the right-hand side).
+            let mut z = vec![0.0; n];
+            let mut cp = vec![0.0; n];
+            let mut dp = vec![0.0; n];
+            for i in 1..n - 1 {
+                let m = mc.b[i] - if i > 1 { mc.a[i] * cp[i - 1] } else { 0.0 };
+                if !(m.abs() > 0.0 && m.is_finite()) {
+                    return Err(FilmError::NonFinite);
+                }
+                cp[i] = mc.c[i] / m;
+                dp[i] = (mc.d[i] - if i > 1 { mc.a[i] * dp[i - 1] } else { 0.0 }) / m;
+            }
+            for i in (1..n - 1).rev() {
+                z[i] = dp[i] - if i < n - 2 { cp[i] * z[i + 1] } else { 0.0 };
+            }
+            let mut changed = false;
+            for i in 1..n - 1 {
+                if mc.cav[i] {
+                    self.p[i] = p_c;
+                    mc.theta[i] = z[i].max(0.0);
+                    if z[i] > 1.0 + FILL_TOL {
+                        mc.cav[i] = false;
+                        changed = true;
+                    }
+                } else {
+                    self.p[i] = z[i];
+                    mc.theta[i] = 1.0;
+                    if z[i] < p_c {
+                        mc.cav[i] = true;
+                        changed = true;
+                    }
+                }
+            }
+            if !changed {
+                mc.theta[0] = Self::theta_at(mc, 0, n, prob.sliding_m_s);
+                mc.theta[n - 1] = Self::theta_at(mc, n - 1, n, prob.sliding_m_s);
+                return Ok(step);
+            }
+        }
+        Err(FilmError::ActiveSetNotConverged {
+            iterations: MAX_ACTIVE_SET_STEPS,
+        })
+    }
+
+    /// The oil flows of the solution: in at the top edge, out at the
+    /// bottom edge (face fluxes F_½ and F_{n−3/2} of the node equations,
+    /// kg/(m·s)) and the rate of change of the oil in the film.
+    fn mass_flows(&self, prob: &FilmProblem<'_>, mc: &mut MassConserving) {
+        let n = self.n;
+        let u2 = 0.5 * prob.sliding_m_s;
+        let flux = |i: usize| {
+            let up = if prob.sliding_m_s >= 0.0 { i } else { i + 1 };
+            -self.k_half[i] * (self.p[i + 1] - self.p[i])
+                + u2 * self.rhoh_half[i] * Self::theta_at(mc, up, n, prob.sliding_m_s)
+        };
+        let (top, bottom) = (flux(0), flux(n - 2));
+        mc.flow_top_kg_m_s = top;
+        mc.flow_bottom_kg_m_s = bottom;
+        let h = prob.h_m;
+        let dt = mc.dt_s;
+        mc.storage_kg_m_s = (1..n - 1)
+            .map(|i| {
+                let vol = self.wgt[i] * self.rho[i];
+                if dt.is_finite() {
+                    vol * (mc.theta[i] * h[i] - mc.theta_old[i] * (h[i] - dt * prob.squeeze_m_s))
+                        / dt
+                } else {
+                    vol * prob.squeeze_m_s
+                }
+            })
+            .sum();
+    }
+
+    /// dw_h/dδ for a uniform shift δ of the film at the converged partition
+    /// and rheology (the pressure's own change only: the rheology is held).
+    fn mass_conserving_sensitivity(&self, prob: &FilmProblem<'_>, mc: &MassConserving) -> f64 {
+        let n = self.n;
+        let h = prob.h_m;
+        let u2 = 0.5 * prob.sliding_m_s;
+        let upwind_left = prob.sliding_m_s >= 0.0;
+        let dt = mc.dt_s;
+        // −∂R_i/∂δ at fixed unknowns, into d; the matrix is mc.a/b/c of the
+        // last (converged) partition.
+        let mut d = vec![0.0; n];
+        let inlet = if upwind_left { 0 } else { n - 1 };
+        let dtheta_in = if mc.inlet_fraction < 1.0 {
+            -mc.inlet_fraction / h[inlet]
+        } else {
+            0.0
+        };
+        for i in 1..n - 1 {
+            let hm = 0.5 * (h[i - 1] + h[i]);
+            let hp = 0.5 * (h[i] + h[i + 1]);
+            let pj = |j: usize| self.p[j];
+            let th = |j: usize| Self::theta_at(mc, j, n, prob.sliding_m_s);
+            let rho_m = self.rhoh_half[i - 1] / hm;
+            let rho_p = self.rhoh_half[i] / hp;
+            let (up_p, up_m) = if upwind_left { (i, i - 1) } else { (i + 1, i) };
+            let mut dr = 3.0 * self.k_half[i - 1] / hm * (pj(i) - pj(i - 1))
+                + 3.0 * self.k_half[i] / hp * (pj(i) - pj(i + 1))
+                + u2 * (rho_p * th(up_p) - rho_m * th(up_m));
+            if up_m == inlet {
+                dr -= u2 * self.rhoh_half[i - 1] * dtheta_in;
+            }
+            if up_p == inlet {
+                dr += u2 * self.rhoh_half[i] * dtheta_in;
+            }
+            let vol = self.wgt[i] * self.rho[i];
+            dr += if dt.is_finite() {
+                vol * (mc.theta[i] - mc.theta_old[i] * (1.0 - dt * prob.dsqueeze_dshift_1_s)) / dt
+            } else {
+                vol * prob.dsqueeze_dshift_1_s
+            };
+            d[i] = -dr;
+        }
+        let mut z = vec![0.0; n];
+        let mut cp = vec![0.0; n];
+        let mut dp = vec![0.0; n];
+        for i in 1..n - 1 {
+            let m = mc.b[i] - if i > 1 { mc.a[i] * cp[i - 1] } else { 0.0 };
+            cp[i] = mc.c[i] / m;
+            dp[i] = (d[i] - if i > 1 { mc.a[i] * dp[i - 1] } else { 0.0 }) / m;
+        }
+        for i in (1..n - 1).rev() {
+            z[i] = dp[i] - if i < n - 2 { cp[i] * z[i + 1] } else { 0.0 };
+        }
+        (1..n - 1)
+            .filter(|&i| !mc.cav[i])
+            .map(|i| self.wgt[i] * z[i])
+            .sum()
+    }
+}

@@ -1,0 +1,165 @@
+//! The mass-conserving (Elrod–Adams / JFO) film of
+//! `physics::reynolds::mass_conserving` (docs/model.md §12.5).
+
+mod common_film;
+
+use common_film::problem;
+use ringlab::physics::reynolds::{FilmProblem, ReynoldsSolver};
+
+const B: f64 = 1.15e-3;
+const CROWN: f64 = 8e-6;
+const P_AMB: f64 = 1e5;
+
+/// Parabolic barrel face of crown 8 µm over half the width, clearance c.
+fn film(solver: &ReynoldsSolver, c: f64) -> Vec<f64> {
+    solver
+        .nodes_m()
+        .iter()
+        .map(|&x| c + CROWN * (2.0 * x / B).powi(2))
+        .collect()
+}
+
+fn solver(n: usize) -> ReynoldsSolver {
+    ReynoldsSolver::clustered(n, B, 0.0)
+}
+
+/// Steady, flooded, no reformation inside the film: the mass-conserving
+/// equations are the Swift–Stieber ones where the film is full and the
+/// rupture condition is the same complementarity (docs/model.md §12.5), so
+/// the pressure agrees to the linear solves' round-off (1e−12 of the peak:
+/// both are exact tridiagonal solves of the same rows). Isoviscous and
+/// piezo-viscous (the latter converged to 1e−9 of the pressure scale in
+/// both solvers, hence 1e−7 there).
+#[test]
+fn steady_flooded_film_has_the_swift_stieber_pressure() {
+    for piezo in [false, true] {
+        let mut ss = solver(81);
+        let mut mc = solver(81);
+        mc.set_mass_conserving(true, None);
+        let h = film(&ss, 1e-6);
+        let mut prob: FilmProblem<'_> = problem(&h, 8.0, 0.0, P_AMB, P_AMB, P_AMB);
+        prob.piezo = piezo;
+        let a = ss.solve(&prob).expect("Swift–Stieber");
+        let b = mc.solve(&prob).expect("mass-conserving");
+        let peak = a.p_max_pa - P_AMB;
+        let worst = ss
+            .pressure_pa()
+            .iter()
+            .zip(mc.pressure_pa())
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max);
+        let tol = if piezo { 1e-7 } else { 1e-12 };
+        assert!(
+            worst <= tol * peak,
+            "piezo {piezo}: {worst} Pa of {peak} Pa"
+        );
+        assert!(((a.load_n_per_m - b.load_n_per_m) / a.load_n_per_m).abs() <= tol);
+        // The divergent half cavitates: the film fraction falls below 1
+        // there and is 1 where the film is full.
+        let theta = mc.film_fraction();
+        assert!(theta.iter().any(|&t| t < 0.9), "a cavitated zone");
+        for (t, &cav) in theta.iter().zip(mc.cavitated()) {
+            assert!((0.0..=1.0).contains(t));
+            if !cav {
+                assert_eq!(*t, 1.0);
+            }
+        }
+    }
+}
+
+/// Discrete mass balance (in − out − storage) of every step of a
+/// squeeze–slide history with rupture and reformation, and summed over it:
+/// the node equations telescope, so the balance closes to the linear
+/// solve's round-off (1e−10 of the flows).
+#[test]
+fn the_oil_balance_closes_every_step() {
+    let mut mc = solver(81);
+    mc.set_mass_conserving(true, None);
+    let dt = 1e-5;
+    let (mut c, mut sum_in, mut sum_out, mut sum_store) = (1.5e-6, 0.0, 0.0, 0.0);
+    let mut reformed = false;
+    let mut prev_cav = 0;
+    for k in 0..200 {
+        let t = k as f64 * dt;
+        // The film closes and opens, and the sliding reverses.
+        let squeeze = 2e-2 * (2.0 * std::f64::consts::PI * 500.0 * t).cos() * 1e-3 * 50.0;
+        let u = 6.0 * (2.0 * std::f64::consts::PI * 250.0 * t).cos();
+        c = (c + dt * squeeze).max(2e-7);
+        let h = film(&mc, c);
+        let mut prob = problem(&h, u, squeeze, P_AMB, P_AMB, P_AMB);
+        prob.dsqueeze_dshift_1_s = 1.0 / dt;
+        mc.mass_conserving_mut().expect("on").dt_s = dt;
+        mc.solve(&prob).expect("solves");
+        let st = mc.mass_conserving().expect("on");
+        assert!(
+            st.balance_error() < 1e-10,
+            "step {k}: {}",
+            st.balance_error()
+        );
+        sum_in += st.flow_top_kg_m_s * dt;
+        sum_out += st.flow_bottom_kg_m_s * dt;
+        sum_store += st.storage_kg_m_s * dt;
+        let cav = st.theta.iter().filter(|&&t| t < 1.0).count();
+        reformed |= cav < prev_cav;
+        prev_cav = cav;
+        mc.mass_conserving_mut().expect("on").commit();
+    }
+    assert!(reformed, "the history reforms a cavitated zone");
+    let scale = sum_in.abs().max(sum_out.abs()).max(sum_store.abs());
+    assert!(
+        (sum_in - sum_out - sum_store).abs() <= 1e-10 * scale,
+        "cycle balance {} of {scale}",
+        sum_in - sum_out - sum_store
+    );
+}
+
+/// The clearance at which the film carries `w` (N/m), by bisection.
+fn clearance_at_load(supply: Option<f64>, w: f64) -> (f64, usize) {
+    let (mut lo, mut hi): (f64, f64) = (5e-8, 2e-5);
+    let mut onset = 0;
+    for _ in 0..80 {
+        let c = (lo * hi).sqrt();
+        let mut s = solver(161);
+        s.set_mass_conserving(true, supply);
+        let h = film(&s, c);
+        let prob = problem(&h, 8.0, 0.0, P_AMB, P_AMB, P_AMB);
+        let load = s.solve(&prob).expect("solves").load_n_per_m - P_AMB * B;
+        onset = s
+            .pressure_pa()
+            .iter()
+            .position(|&p| p > P_AMB * (1.0 + 1e-6))
+            .unwrap_or(0);
+        if load > w {
+            lo = c;
+        } else {
+            hi = c;
+        }
+    }
+    ((lo * hi).sqrt(), onset)
+}
+
+/// Starving the inlet (PHYSICS §12.5: θ h = h_oil at the inlet edge) moves
+/// the pressure onset towards the contact and, at a fixed load, thins the
+/// film monotonically; a supply thicker than the inlet gap is flooded.
+#[test]
+fn starvation_moves_the_onset_in_and_thins_the_film() {
+    let w = 300.0;
+    let (c_flooded, onset_flooded) = clearance_at_load(None, w);
+    let (c_thick, _) = clearance_at_load(Some(1e-3), w);
+    assert!(((c_thick - c_flooded) / c_flooded).abs() < 1e-9);
+    let mut last = (c_flooded, onset_flooded);
+    for supply_um in [2.0, 1.0, 0.6, 0.3] {
+        let (c, onset) = clearance_at_load(Some(supply_um * 1e-6), w);
+        assert!(c < last.0, "{supply_um} µm: film {c} not below {}", last.0);
+        assert!(
+            onset >= last.1,
+            "{supply_um} µm: onset node {onset} before {}",
+            last.1
+        );
+        last = (c, onset);
+    }
+    assert!(
+        last.1 > onset_flooded,
+        "the onset moved towards the contact"
+    );
+}
