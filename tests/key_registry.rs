@@ -85,6 +85,9 @@ fn the_schema_holds_exactly_the_registry_keys_in_its_order() {
 /// The context a key is checked in (its section's switch).
 fn context(k: &Key) -> Vec<String> {
     let mut v = vec!["model.kind=\"blowby\"".to_string()];
+    if k.name == "oil_supply_um" {
+        v.push("lubricant.cavitation_model=\"mass_conserving\"".into());
+    }
     if k.name.starts_with("wiebe_") {
         v.push("pressure.kind=\"wiebe\"".into());
     }

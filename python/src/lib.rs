@@ -119,7 +119,7 @@ fn run(
     let t0 = std::time::Instant::now();
     let mut result = solve(py, stepper)?;
     result.summary.wall_time_s = t0.elapsed().as_secs_f64();
-    let cols: Vec<_> = columns_for(model).collect();
+    let cols: Vec<_> = columns_for(model, &result.frames).collect();
     let names = cols.iter().map(|c| c.name.to_string()).collect();
     let values = cols
         .iter()

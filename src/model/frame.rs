@@ -87,6 +87,20 @@ pub struct Frame {
     pub ring_seat: f64,
     /// Net axial force on the ring towards the crankcase (N).
     pub axial_force_n: f64,
+    /// Mass-conserving film: the inlet edge's film fraction (−; < 1: a
+    /// starved inlet), circumferential mean.
+    pub inlet_film_fraction: f64,
+    /// Mass-conserving film: the film fraction next to the outlet edge (−).
+    pub outlet_film_fraction: f64,
+    /// Mass-conserving film: oil flow into the film at the top edge and
+    /// out at the bottom edge, and the rate of change of the oil the film
+    /// holds, whole ring (kg/s).
+    pub oil_flow_top_kg_s: f64,
+    pub oil_flow_bottom_kg_s: f64,
+    pub oil_storage_kg_s: f64,
+    /// Mass-conserving film: the oil film the ring leaves on the liner,
+    /// h_left = q_out/|U| (m); NaN at a reversal.
+    pub oil_left_m: f64,
 }
 
 impl Frame {
@@ -132,6 +146,12 @@ impl Frame {
             blowby_step_kg: nan,
             ring_seat: nan,
             axial_force_n: nan,
+            inlet_film_fraction: nan,
+            outlet_film_fraction: nan,
+            oil_flow_top_kg_s: nan,
+            oil_flow_bottom_kg_s: nan,
+            oil_storage_kg_s: nan,
+            oil_left_m: nan,
         }
     }
 }

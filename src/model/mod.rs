@@ -8,6 +8,7 @@ pub mod error;
 pub mod flexible;
 pub mod frame;
 pub mod history;
+pub mod oil_film;
 pub mod params;
 pub mod rigid;
 pub mod ring_constants;

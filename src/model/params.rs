@@ -133,6 +133,9 @@ pub enum CavitationModel {
     /// Swift–Stieber (Reynolds) exit condition, as a complementarity problem.
     #[default]
     SwiftStieber,
+    /// Elrod–Adams / JFO: film fraction and pressure as a complementarity,
+    /// mass conserved through rupture and reformation (docs/model.md §12.5).
+    MassConserving,
 }
 
 /// Numerical controls.
@@ -174,6 +177,9 @@ pub struct Params {
     pub cavitation_pressure_pa: f64,
     /// Cavitation model.
     pub cavitation: CavitationModel,
+    /// Oil film on the liner ahead of the ring (m), mass-conserving film;
+    /// None: a fully flooded inlet.
+    pub oil_supply_m: Option<f64>,
     /// Liner temperature along the stroke.
     pub liner_temperature: LinerTemperature,
     /// Composite RMS roughness σ (m).

@@ -64,7 +64,11 @@ impl RigidRing {
             p.asperity_model(),
             p.boundary,
         )
-        .with_elastic_modulus(p.film_elastic_modulus_pa());
+        .with_elastic_modulus(p.film_elastic_modulus_pa())
+        .with_mass_conserving(
+            p.cavitation == super::params::CavitationModel::MassConserving,
+            p.oil_supply_m,
+        );
         Self {
             conj,
             history: History::default(),
@@ -102,6 +106,7 @@ impl RigidRing {
             self.history.push(INITIAL_CLEARANCE_M, ctx.dt_s);
         }
         let rates = self.history.rates(ctx.dt_s);
+        self.conj.set_time_step(ctx.dt_s);
         let applied = self
             .rc
             .applied_n_per_m(ctx.elastic_pressure_pa, bc.p_back_pa);
@@ -187,6 +192,13 @@ impl RigidRing {
             reason: "no evaluation".into(),
         })?;
         self.conj.friction(&st, &mut loads);
+        super::oil_film::fill_oil_frame(
+            self.station_films(),
+            ctx.sliding_m_s,
+            ctx.rheology.density_kg_m3(0.0),
+            frame,
+        );
+        self.conj.commit_step();
         self.history.push(root.h, ctx.dt_s);
         let c = self.rc.circ;
         frame.h_m_m = root.h;

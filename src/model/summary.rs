@@ -96,6 +96,16 @@ pub struct Summary {
     pub face_leak_share: f64,
     /// Cycle-mean share of the circumference open to the face flow (−).
     pub mean_face_open_fraction: f64,
+    /// Mass-conserving film: the share of the cycle's steps with a starved
+    /// inlet (inlet film fraction below 1) (−); NaN for Swift–Stieber.
+    pub starved_fraction: f64,
+    /// Mass-conserving film: the relative closure of the cycle's oil
+    /// balance, |Σ (in − out − storage)| / Σ (|in| + |out| + |storage|)
+    /// over the steps (−); NaN for Swift–Stieber.
+    pub oil_mass_balance_error: f64,
+    /// Mass-conserving film: the cycle-mean oil film the ring leaves on the
+    /// liner, q_out/|U| (µm; reversals left out); NaN for Swift–Stieber.
+    pub mean_oil_left_um: f64,
     /// Wall time of the run (s), filled in by the caller that measured it.
     pub wall_time_s: f64,
 }
@@ -133,6 +143,57 @@ fn mean<F: Fn(&Frame) -> f64>(frames: &[Frame], f: F) -> f64 {
         return f64::NAN;
     }
     frames.iter().map(f).sum::<f64>() / frames.len() as f64
+}
+
+/// Mean over the frames where the value is finite (NaN if none is).
+fn finite_mean<F: Fn(&Frame) -> f64>(frames: &[Frame], f: F) -> f64 {
+    let (sum, k) = frames
+        .iter()
+        .map(f)
+        .filter(|v| v.is_finite())
+        .fold((0.0, 0usize), |(s, k), v| (s + v, k + 1));
+    if k == 0 {
+        f64::NAN
+    } else {
+        sum / k as f64
+    }
+}
+
+/// Share of the steps whose inlet film fraction is below 1 (by more than
+/// 1e−9, the linear solve's round-off); NaN without a mass-conserving film.
+fn starved_fraction(frames: &[Frame]) -> f64 {
+    let with: Vec<f64> = frames
+        .iter()
+        .map(|f| f.inlet_film_fraction)
+        .filter(|v| v.is_finite())
+        .collect();
+    if with.is_empty() {
+        return f64::NAN;
+    }
+    with.iter().filter(|&&v| v < 1.0 - 1e-9).count() as f64 / with.len() as f64
+}
+
+/// |Σ (in − out − storage)| / Σ (|in| + |out| + |storage|) over the steps
+/// (uniform steps: the time step cancels); NaN without a mass-conserving
+/// film.
+fn oil_balance_error(frames: &[Frame]) -> f64 {
+    let (mut net, mut scale) = (0.0, 0.0);
+    for f in frames {
+        let (a, b, c) = (
+            f.oil_flow_top_kg_s,
+            f.oil_flow_bottom_kg_s,
+            f.oil_storage_kg_s,
+        );
+        if a.is_finite() && b.is_finite() && c.is_finite() {
+            net += a - b - c;
+            scale += a.abs() + b.abs() + c.abs();
+        }
+    }
+    if scale > 0.0 {
+        (net / scale).abs()
+    } else {
+        f64::NAN
+    }
 }
 
 /// Inputs of the summary that are not in the frames.
@@ -206,6 +267,9 @@ pub fn summarize(frames: &[Frame], ctx: &SummaryContext<'_>) -> Summary {
             f64::NAN
         },
         mean_face_open_fraction: mean(frames, |f| f.face_open_fraction),
+        starved_fraction: starved_fraction(frames),
+        oil_mass_balance_error: oil_balance_error(frames),
+        mean_oil_left_um: finite_mean(frames, |f| f.oil_left_m) * 1e6,
         fraction_lower_flank: mean(frames, |f| {
             if f.ring_seat > 0.0 {
                 1.0

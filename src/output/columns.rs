@@ -22,6 +22,8 @@ pub struct Column {
     pub rigid: bool,
     /// Whether only the blow-by model computes it.
     pub blowby_only: bool,
+    /// Whether only the mass-conserving film computes it (any model).
+    pub mass_conserving_only: bool,
 }
 
 macro_rules! col {
@@ -31,6 +33,20 @@ macro_rules! col {
             get: |$f: &Frame| $e,
             rigid: $rigid,
             blowby_only: $bb,
+            mass_conserving_only: false,
+        }
+    };
+}
+
+/// A column of the mass-conserving film (every model).
+macro_rules! oil_col {
+    ($name:literal, |$f:ident| $e:expr) => {
+        Column {
+            name: $name,
+            get: |$f: &Frame| $e,
+            rigid: true,
+            blowby_only: false,
+            mass_conserving_only: true,
         }
     };
 }
@@ -96,13 +112,24 @@ pub const COLUMNS: &[Column] = &[
     col!("blowby_step_kg", false, true, |f| f.blowby_step_kg),
     col!("ring_seat", false, true, |f| f.ring_seat),
     col!("axial_force_N", false, true, |f| f.axial_force_n),
+    oil_col!("inlet_film_fraction", |f| f.inlet_film_fraction),
+    oil_col!("outlet_film_fraction", |f| f.outlet_film_fraction),
+    oil_col!("oil_left_um", |f| f.oil_left_m * 1e6),
+    oil_col!("oil_flow_top_kg_s", |f| f.oil_flow_top_kg_s),
+    oil_col!("oil_flow_bottom_kg_s", |f| f.oil_flow_bottom_kg_s),
+    oil_col!("oil_storage_kg_s", |f| f.oil_storage_kg_s),
 ];
 
-/// The columns a model writes.
-pub fn columns_for(model: ModelKind) -> impl Iterator<Item = &'static Column> {
-    COLUMNS.iter().filter(move |c| match model {
-        ModelKind::Rigid => c.rigid,
-        ModelKind::Flexible => !c.blowby_only,
-        ModelKind::Blowby => true,
+/// The columns a model writes for these frames: the mass-conserving
+/// film's only where the frames have them (`inlet_film_fraction` finite).
+pub fn columns_for(model: ModelKind, frames: &[Frame]) -> impl Iterator<Item = &'static Column> {
+    let oil = frames.iter().any(|f| f.inlet_film_fraction.is_finite());
+    COLUMNS.iter().filter(move |c| {
+        (oil || !c.mass_conserving_only)
+            && match model {
+                ModelKind::Rigid => c.rigid,
+                ModelKind::Flexible => !c.blowby_only,
+                ModelKind::Blowby => true,
+            }
     })
 }

@@ -9,7 +9,7 @@ use std::path::Path;
 
 /// The cycle table as CSV text, one row per crank step.
 pub fn cycle_csv(result: &CycleResult, model: ModelKind) -> String {
-    let cols: Vec<_> = columns_for(model).collect();
+    let cols: Vec<_> = columns_for(model, &result.frames).collect();
     let mut s = String::with_capacity(result.frames.len() * cols.len() * 12);
     let header: Vec<&str> = cols.iter().map(|c| c.name).collect();
     s.push_str(&header.join(","));

@@ -125,6 +125,60 @@ impl Conjunction {
         }
     }
 
+    /// The mass-conserving film (Elrod–Adams, `reynolds::mass_conserving`)
+    /// with the oil supply `supply_m` ahead of the ring (None: flooded),
+    /// if `on`; Swift–Stieber otherwise.
+    pub fn with_mass_conserving(mut self, on: bool, supply_m: Option<f64>) -> Self {
+        self.solver.set_mass_conserving(on, supply_m);
+        self
+    }
+
+    /// The step length the mass-conserving film's storage term uses (s);
+    /// nothing for Swift–Stieber.
+    pub fn set_time_step(&mut self, dt_s: f64) {
+        if let Some(mc) = self.solver.mass_conserving_mut() {
+            mc.dt_s = dt_s;
+        }
+    }
+
+    /// The last solve's film fraction becomes the one the next step starts
+    /// from (mass-conserving film).
+    pub fn commit_step(&mut self) {
+        if let Some(mc) = self.solver.mass_conserving_mut() {
+            mc.commit();
+        }
+    }
+
+    /// The film fraction the current step starts from (mass-conserving).
+    pub fn committed_film_fraction(&self) -> Option<&[f64]> {
+        self.solver
+            .mass_conserving()
+            .map(|mc| mc.theta_old.as_slice())
+    }
+
+    /// Sets the film fraction the current step starts from (a sub-step's
+    /// restart, or a station sharing another's film).
+    pub fn set_committed_film_fraction(&mut self, theta: &[f64]) {
+        if let Some(mc) = self.solver.mass_conserving_mut() {
+            mc.theta_old.copy_from_slice(theta);
+        }
+    }
+
+    /// Oil flows of the last mass-conserving solve, per unit circumference:
+    /// (into the film at the top edge, out at the bottom edge, rate of
+    /// change of the oil in the film) (kg/(m·s)) and the inlet edge's film
+    /// fraction; None for Swift–Stieber.
+    pub fn oil_flows(&self) -> Option<(f64, f64, f64, f64)> {
+        self.solver.mass_conserving().map(|mc| {
+            (
+                mc.flow_top_kg_m_s,
+                mc.flow_bottom_kg_m_s,
+                mc.storage_kg_m_s,
+                mc.inlet_fraction,
+            )
+        })
+    }
+
     /// Elastic surfaces of composite modulus `composite_modulus_pa` (Pa,
     /// 1/E' = (1 − ν1²)/E1 + (1 − ν2²)/E2, as
     /// [`AsperityModel::composite_modulus`]): the film carries the local

@@ -447,7 +447,21 @@ impl ReynoldsSolver {
         if let Some(mut mc) = self.mass_conserving.take() {
             self.p[0] = prob.p_top_pa;
             self.p[self.n - 1] = prob.p_bot_pa;
-            let r = self.solve_mass_conserving(prob, &mut mc);
+            let warm = self.have_pressure;
+            let mut r = self.solve_mass_conserving(prob, &mut mc);
+            if r.is_err() {
+                // Forget the warm start (a failed solve leaves no usable
+                // pressure) and, if it was warm, try once from cold.
+                self.have_pressure = false;
+                mc.reset_partition();
+                if warm {
+                    r = self.solve_mass_conserving(prob, &mut mc);
+                    if r.is_err() {
+                        self.have_pressure = false;
+                        mc.reset_partition();
+                    }
+                }
+            }
             self.mass_conserving = Some(mc);
             return r;
         }

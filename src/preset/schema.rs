@@ -195,8 +195,12 @@ pub struct LubricantSection {
     pub thermal_expansion_1_k: f64,
     pub cavitation_pressure_bar: f64,
     pub piezo_viscous: bool,
-    /// "swift_stieber" (the only one so far).
+    /// "swift_stieber" or "mass_conserving" (Elrod–Adams / JFO).
     pub cavitation_model: String,
+    /// Oil film on the liner ahead of the ring (µm), mass-conserving film
+    /// only; absent: a fully flooded inlet.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub oil_supply_um: Option<f64>,
 }
 
 impl Default for LubricantSection {
@@ -211,6 +215,7 @@ impl Default for LubricantSection {
             cavitation_pressure_bar: 0.0,
             piezo_viscous: true,
             cavitation_model: "swift_stieber".into(),
+            oil_supply_um: None,
         }
     }
 }

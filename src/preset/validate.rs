@@ -326,7 +326,31 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
         &keys::LUBRICANT_CAVITATION_PRESSURE_BAR,
         l.cavitation_pressure_bar,
     )? * BAR;
-    c.choice(&keys::LUBRICANT_CAVITATION_MODEL, &l.cavitation_model)?;
+    let cavitation = match c.choice(&keys::LUBRICANT_CAVITATION_MODEL, &l.cavitation_model)? {
+        "mass_conserving" => CavitationModel::MassConserving,
+        _ => CavitationModel::SwiftStieber,
+    };
+    let oil_supply_m = match l.oil_supply_um {
+        Some(v) => {
+            let v = c.real(&keys::LUBRICANT_OIL_SUPPLY_UM, v)?;
+            if cavitation != CavitationModel::MassConserving {
+                return Err(c.fail(
+                    &keys::LUBRICANT_OIL_SUPPLY_UM.path(),
+                    v,
+                    "only with lubricant.cavitation_model = \"mass_conserving\" (a Swift–Stieber film is flooded)",
+                ));
+            }
+            Some(v * 1e-6)
+        }
+        None => None,
+    };
+    if cavitation == CavitationModel::MassConserving && f.surface.elastic_deflection {
+        return Err(c.fail(
+            &keys::LUBRICANT_CAVITATION_MODEL.path(),
+            "\"mass_conserving\"",
+            "\"swift_stieber\" while surface.elastic_deflection = true (the mass-conserving film has rigid surfaces so far)",
+        ));
+    }
     let lubricant = Lubricant {
         viscosity_pa_s: eta0,
         density_kg_m3: rho0,
@@ -489,7 +513,8 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
         lubricant,
         piezo_viscous: l.piezo_viscous,
         cavitation_pressure_pa: p_cav,
-        cavitation: CavitationModel::SwiftStieber,
+        cavitation,
+        oil_supply_m,
         liner_temperature: LinerTemperature::Linear {
             tdc_k: t_tdc + C_TO_K,
             bdc_k: t_bdc + C_TO_K,

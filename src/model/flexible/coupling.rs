@@ -234,7 +234,7 @@ impl FlexibleRing {
                 iterations,
             ));
         }
-        self.accept_step(h, dt, applied, iterations, frame);
+        self.accept_step(ctx, h, applied, iterations, frame);
         Ok(())
     }
 
@@ -249,6 +249,9 @@ impl FlexibleRing {
             -ctx.sliding_m_s,
             ctx.elastic_pressure_pa * self.rc.b_m,
         );
+        for s in &mut self.stations {
+            s.set_time_step(ctx.dt_s);
+        }
         // The bore's tightest point must start with a film too.
         let tightest = self.bore_gap.iter().copied().fold(0.0, f64::min);
         if self.history.h1.is_none() {
@@ -334,6 +337,23 @@ impl FlexibleRing {
             });
         }
         group_same_states(&self.work.states, dt, &mut self.work.rep);
+        // Mass-conserving films share a solve only with the same film
+        // fraction to start from.
+        for j in 0..n {
+            let r = self.work.rep[j];
+            if r != j {
+                let same = match (
+                    self.stations[j].committed_film_fraction(),
+                    self.stations[r].committed_film_fraction(),
+                ) {
+                    (Some(a), Some(b)) => a == b,
+                    _ => true,
+                };
+                if !same {
+                    self.work.rep[j] = j;
+                }
+            }
+        }
     }
 
     /// Phase 3, the films of the iterate at every station that is its own
@@ -411,8 +431,15 @@ impl FlexibleRing {
 
     /// Phase 6, the accepted step: the ring's new state, the clearance
     /// history, the stations' friction and the frame's ring values.
-    fn accept_step(&mut self, h: f64, dt: f64, applied: f64, iterations: u32, frame: &mut Frame) {
-        let n = self.work.u.len();
+    fn accept_step(
+        &mut self,
+        ctx: &StepContext,
+        h: f64,
+        applied: f64,
+        iterations: u32,
+        frame: &mut Frame,
+    ) {
+        let (n, dt) = (self.work.u.len(), ctx.dt_s);
         // Accept: the loads were evaluated at (h, u); the ring state from them.
         if !self.rigid {
             std::mem::swap(&mut self.state, &mut self.work.next);
@@ -462,6 +489,30 @@ impl FlexibleRing {
         };
         frame.deflection_at_hmin_m = self.work.delta[j_min];
         frame.deflection_max_m = self.work.delta.iter().map(|v| v.abs()).fold(0.0, f64::max);
+        // The mass-conserving films: the oil values of the step, then each
+        // station's film fraction (its representative's) to start the next.
+        let scale = self.rc.circ / self.total_len;
+        crate::model::oil_film::fill_oil_frame(
+            self.work
+                .rep
+                .iter()
+                .zip(&self.trib)
+                .map(|(&r, &l)| (l * scale, &self.stations[r])),
+            ctx.sliding_m_s,
+            ctx.rheology.density_kg_m3(0.0),
+            frame,
+        );
+        for j in 0..n {
+            let r = self.work.rep[j];
+            if r == j {
+                self.stations[j].commit_step();
+            } else if let Some(theta) = self.stations[r]
+                .committed_film_fraction()
+                .map(<[f64]>::to_vec)
+            {
+                self.stations[j].set_committed_film_fraction(&theta);
+            }
+        }
     }
 
     /// Why a step did not converge: out of load capacity where the

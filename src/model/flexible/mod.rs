@@ -176,7 +176,11 @@ impl FlexibleRing {
             p.asperity_model(),
             p.boundary,
         )
-        .with_elastic_modulus(p.film_elastic_modulus_pa());
+        .with_elastic_modulus(p.film_elastic_modulus_pa())
+        .with_mass_conserving(
+            p.cavitation == crate::model::params::CavitationModel::MassConserving,
+            p.oil_supply_m,
+        );
         let n = model.n_stations();
         let trib = model.tributary_lengths_m().to_vec();
         let total_len: f64 = trib.iter().sum();
@@ -340,6 +344,12 @@ impl FlexibleRing {
     ) -> Result<(), SolveError> {
         let start_state = self.state.clone();
         let start_history = self.history;
+        // The mass-conserving films' state at the start of the step.
+        let start_films: Vec<Vec<f64>> = self
+            .stations
+            .iter()
+            .filter_map(|s| s.committed_film_fraction().map(<[f64]>::to_vec))
+            .collect();
         let first = match self.step_once(ctx, bc, frame) {
             Ok(()) => {
                 self.last_step = Some((*ctx, *bc));
@@ -355,6 +365,9 @@ impl FlexibleRing {
         let mut parts = 2;
         while parts <= MAX_SUBSTEPS {
             self.state.clone_from(&start_state);
+            for (s, theta) in self.stations.iter_mut().zip(&start_films) {
+                s.set_committed_film_fraction(theta);
+            }
             self.history = start_history;
             let mut iterations = 0;
             let mut outcome = Ok(());
@@ -381,6 +394,9 @@ impl FlexibleRing {
             parts *= 2;
         }
         self.state = start_state;
+        for (s, theta) in self.stations.iter_mut().zip(&start_films) {
+            s.set_committed_film_fraction(theta);
+        }
         self.history = start_history;
         Err(last_err)
     }

@@ -37,7 +37,21 @@
 //! With an oil supply h_oil on the liner ahead of the ring, the inlet edge
 //! node (upstream: the top edge for U > 0) has θ = min(1, h_oil/h_edge),
 //! so the inflow is (U/2) ρ h_oil per unit length instead of a flooded
-//! (U/2) ρ h_edge (PHYSICS §12.5: θ_f h = h_oil at the inlet edge).
+//! (U/2) ρ h_edge (θ_f h = h_oil at the inlet edge).
+//!
+//! # Cavity pressure
+//!
+//! A cavitated zone that reaches an edge of the face (a starved inlet's
+//! partly filled zone before the meniscus; the cavity behind the film) is
+//! open to the gas at that edge, so its pressure is the edge's; a cavity
+//! enclosed by full film is at p_c, the lower edge's gas pressure
+//! min(P_top, P_bot): the cavities of a ring film hold the gas around the
+//! ring, not a vacuum. (A cavity below the edges' gas pressure would draw
+//! oil in from an edge by pressure flow alone, oil a starved ring does not
+//! have; the Swift–Stieber solver's min(p_cav, P_top, P_bot) allows a
+//! lower cavitation pressure, the seed's convention.) Where the edge
+//! pressures and p_cav agree, as in a steady flooded film with ambient
+//! edges, this is the Swift–Stieber solver's condition.
 //!
 //! Source: Elrod and Adams (1974), "A computer program for cavitation and
 //! starvation problems"; Giacopini, Fowell, Dini and Strozzi (2010),
@@ -51,6 +65,14 @@ const MAX_RHEOLOGY_ITERATIONS: usize = 200;
 /// The rheology has converged when the pressure moves by less than this
 /// fraction of the pressure scale.
 const RHEOLOGY_TOL: f64 = 1e-9;
+/// Partition updates that move every violating node at once; after these,
+/// one node per update.
+const SINGLE_FLIP_AFTER: usize = 20;
+/// Partition updates under the strict rule for the node beyond an edge's
+/// cavity (see `mixed_active_set`) before the lenient one.
+const STRICT_STEPS: usize = 80;
+/// Partition updates of one linear solve, both rules together.
+const MAX_PARTITION_STEPS: usize = STRICT_STEPS + MAX_ACTIVE_SET_STEPS;
 /// A cavitated node fills where its θ exceeds 1 by more than this.
 const FILL_TOL: f64 = 1e-12;
 
@@ -75,6 +97,11 @@ pub struct MassConserving {
     pub storage_kg_m_s: f64,
     /// Inlet edge film fraction of the last solve.
     pub inlet_fraction: f64,
+    /// Oil fraction of what flows into the film through each edge face
+    /// (top, bottom): 1 where the flow leaves the film or the edge is
+    /// flooded, the edge's film fraction h_oil/h_edge where a starved
+    /// edge's pressure pushes fluid in (gas with that much oil).
+    edge_weight: [f64; 2],
     a: Vec<f64>,
     b: Vec<f64>,
     c: Vec<f64>,
@@ -95,11 +122,19 @@ impl MassConserving {
             flow_bottom_kg_m_s: 0.0,
             storage_kg_m_s: 0.0,
             inlet_fraction: 1.0,
+            edge_weight: [1.0; 2],
             a: vec![0.0; n],
             b: vec![0.0; n],
             c: vec![0.0; n],
             d: vec![0.0; n],
         }
+    }
+
+    /// Forgets the last partition (every node full), keeping the committed
+    /// film fraction.
+    pub fn reset_partition(&mut self) {
+        self.cav.iter_mut().for_each(|c| *c = false);
+        self.theta.iter_mut().for_each(|t| *t = 1.0);
     }
 
     /// The last solve becomes the state the next step starts from.
@@ -140,7 +175,9 @@ impl ReynoldsSolver {
                 return Err(FilmError::NonPositiveFilm { node, h_m: v });
             }
         }
-        let p_c = prob.p_cav_pa.min(prob.p_top_pa).min(prob.p_bot_pa);
+        // The cavities hold gas at no less than the lower edge's pressure
+        // (see the module doc).
+        let p_c = prob.p_top_pa.min(prob.p_bot_pa);
         let scale = prob.p_top_pa.abs().max(prob.p_bot_pa.abs()).max(1.0);
         if !self.have_pressure {
             for i in 0..n {
@@ -158,6 +195,11 @@ impl ReynoldsSolver {
         let mut steps = 0;
         let mut change = 0.0;
         let mut iterations = 0;
+        // Under-relaxation of the rheology's fixed point: halved whenever
+        // the pressure change grows (a piezo-viscous film near its
+        // capacity), so the iteration contracts instead of diverging.
+        let mut omega: f64 = 1.0;
+        let mut last_change = f64::INFINITY;
         for it in 0..MAX_RHEOLOGY_ITERATIONS {
             iterations = it + 1;
             self.update_rheology(prob);
@@ -173,6 +215,17 @@ impl ReynoldsSolver {
                 / scale.max(self.p.iter().copied().fold(0.0, f64::max));
             if !prob.piezo || change < RHEOLOGY_TOL {
                 break;
+            }
+            if change > last_change {
+                omega = (0.5 * omega).max(1.0 / 16.0);
+            }
+            last_change = change;
+            if omega < 1.0 {
+                for i in 1..n - 1 {
+                    if !mc.cav[i] {
+                        self.p[i] = p_before[i] + omega * (self.p[i] - p_before[i]);
+                    }
+                }
             }
         }
         if prob.piezo && change >= RHEOLOGY_TOL {
@@ -228,8 +281,55 @@ impl ReynoldsSolver {
         let u2 = 0.5 * prob.sliding_m_s;
         let upwind_left = prob.sliding_m_s >= 0.0;
         let dt = mc.dt_s;
+        // A cavitated zone that reaches an edge (a starved inlet's partly
+        // filled zone, the cavity behind the film) is open to the gas at
+        // that edge and takes its pressure; a cavity enclosed by full film
+        // is at p_c.
+        let mut pc = vec![p_c; n];
         // Start from the last partition (warm), the edges always full.
-        for step in 1..=MAX_ACTIVE_SET_STEPS {
+        let edge_fraction = |j: usize| match mc.supply_m {
+            Some(s) => (s / h[j]).clamp(0.0, 1.0),
+            None => 1.0,
+        };
+        let (frac_top, frac_bot) = (edge_fraction(0), edge_fraction(n - 1));
+        let weights = |p: &[f64]| {
+            [
+                if p[0] > p[1] { frac_top } else { 1.0 },
+                if p[n - 1] > p[n - 2] { frac_bot } else { 1.0 },
+            ]
+        };
+        mc.edge_weight = weights(&self.p);
+        for step in 1..=MAX_PARTITION_STEPS {
+            pc.iter_mut().for_each(|v| *v = p_c);
+            // The zones, and the first full node beyond each: the pressure
+            // it would take, were it to empty (it must not fall below the
+            // zone's, or it would drain the zone's oil by pressure flow).
+            // Should that partition not settle (the zones' pressures follow
+            // the partition), the first full node is held to p_c only: its
+            // pressure flow may then draw on the zone, and a zone node
+            // emptied below θ = 0 is held at 0 (the oil balance of such a
+            // step shows it).
+            let strict = step <= STRICT_STEPS;
+            for i in 1..n - 1 {
+                if !mc.cav[i] {
+                    if strict {
+                        pc[i] = prob.p_top_pa;
+                    }
+                    break;
+                }
+                pc[i] = prob.p_top_pa;
+            }
+            for i in (1..n - 1).rev() {
+                if !mc.cav[i] {
+                    if strict && pc[i] != p_c {
+                        pc[i] = pc[i].max(prob.p_bot_pa);
+                    } else if strict {
+                        pc[i] = prob.p_bot_pa;
+                    }
+                    break;
+                }
+                pc[i] = prob.p_bot_pa;
+            }
             for i in 1..n - 1 {
                 let km = self.k_half[i - 1];
                 let kp = self.k_half[i];
@@ -247,6 +347,14 @@ impl ReynoldsSolver {
                     (0.0, vol * prob.squeeze_m_s)
                 };
                 // Coefficients of p_j and θ_j in R_i.
+                // The edge faces' pressure flow carries the edge's oil
+                // fraction inwards.
+                let km = if i == 1 { km * mc.edge_weight[0] } else { km };
+                let kp = if i == n - 2 {
+                    kp * mc.edge_weight[1]
+                } else {
+                    kp
+                };
                 let p_coef = [-km, km + kp, -kp];
                 let mut t_coef = [0.0, th_coef, 0.0];
                 if upwind_left {
@@ -265,7 +373,7 @@ impl ReynoldsSolver {
                             + t_coef[slot] * Self::theta_at(mc, j, n, prob.sliding_m_s);
                         0.0
                     } else if mc.cav[j] {
-                        rhs -= p_coef[slot] * p_c;
+                        rhs -= p_coef[slot] * pc[j];
                         t_coef[slot]
                     } else {
                         rhs -= t_coef[slot];
@@ -298,23 +406,45 @@ impl ReynoldsSolver {
             for i in (1..n - 1).rev() {
                 z[i] = dp[i] - if i < n - 2 { cp[i] * z[i + 1] } else { 0.0 };
             }
-            let mut changed = false;
+            // Nodes that break their side of the complementarity, with how
+            // far (θ − 1, or (p_c − p) over the pressure scale).
+            let mut flips: Vec<(usize, f64)> = Vec::new();
             for i in 1..n - 1 {
                 if mc.cav[i] {
-                    self.p[i] = p_c;
+                    self.p[i] = pc[i];
                     mc.theta[i] = z[i].max(0.0);
                     if z[i] > 1.0 + FILL_TOL {
-                        mc.cav[i] = false;
-                        changed = true;
+                        flips.push((i, z[i] - 1.0));
                     }
                 } else {
                     self.p[i] = z[i];
                     mc.theta[i] = 1.0;
-                    if z[i] < p_c {
-                        mc.cav[i] = true;
-                        changed = true;
+                    if z[i] < pc[i] {
+                        flips.push((i, (pc[i] - z[i]) / pc[i].abs().max(1.0)));
                     }
                 }
+            }
+            // All at once at first; should the partition not settle (the
+            // inlet zone's pressure follows the partition), one node at a
+            // time, the worst first, which cannot cycle for long.
+            if (step > SINGLE_FLIP_AFTER && step <= STRICT_STEPS
+                || step > STRICT_STEPS + SINGLE_FLIP_AFTER)
+                && flips.len() > 1
+            {
+                let worst = flips.iter().copied().fold((0, f64::NEG_INFINITY), |a, b| {
+                    if b.1 > a.1 {
+                        b
+                    } else {
+                        a
+                    }
+                });
+                flips = vec![worst];
+            }
+            let w = weights(&self.p);
+            let changed = !flips.is_empty() || w != mc.edge_weight;
+            mc.edge_weight = w;
+            for (i, _) in flips {
+                mc.cav[i] = !mc.cav[i];
             }
             if !changed {
                 mc.theta[0] = Self::theta_at(mc, 0, n, prob.sliding_m_s);
@@ -323,7 +453,7 @@ impl ReynoldsSolver {
             }
         }
         Err(FilmError::ActiveSetNotConverged {
-            iterations: MAX_ACTIVE_SET_STEPS,
+            iterations: MAX_PARTITION_STEPS,
         })
     }
 
@@ -335,7 +465,14 @@ impl ReynoldsSolver {
         let u2 = 0.5 * prob.sliding_m_s;
         let flux = |i: usize| {
             let up = if prob.sliding_m_s >= 0.0 { i } else { i + 1 };
-            -self.k_half[i] * (self.p[i + 1] - self.p[i])
+            let w = if i == 0 {
+                mc.edge_weight[0]
+            } else if i == n - 2 {
+                mc.edge_weight[1]
+            } else {
+                1.0
+            };
+            -w * self.k_half[i] * (self.p[i + 1] - self.p[i])
                 + u2 * self.rhoh_half[i] * Self::theta_at(mc, up, n, prob.sliding_m_s)
         };
         let (top, bottom) = (flux(0), flux(n - 2));
@@ -381,8 +518,10 @@ impl ReynoldsSolver {
             let rho_m = self.rhoh_half[i - 1] / hm;
             let rho_p = self.rhoh_half[i] / hp;
             let (up_p, up_m) = if upwind_left { (i, i - 1) } else { (i + 1, i) };
-            let mut dr = 3.0 * self.k_half[i - 1] / hm * (pj(i) - pj(i - 1))
-                + 3.0 * self.k_half[i] / hp * (pj(i) - pj(i + 1))
+            let wm = if i == 1 { mc.edge_weight[0] } else { 1.0 };
+            let wp = if i == n - 2 { mc.edge_weight[1] } else { 1.0 };
+            let mut dr = 3.0 * wm * self.k_half[i - 1] / hm * (pj(i) - pj(i - 1))
+                + 3.0 * wp * self.k_half[i] / hp * (pj(i) - pj(i + 1))
                 + u2 * (rho_p * th(up_p) - rho_m * th(up_m));
             if up_m == inlet {
                 dr -= u2 * self.rhoh_half[i - 1] * dtheta_in;

@@ -1,6 +1,6 @@
 //! The keys of `[lubricant]`, `[temperature]` and `[surface]`: the oil film and the surfaces.
 
-use super::{Key, Kind};
+use super::{Key, Kind, Start};
 use crate::physics::lubricant::ETA_INF_PA_S;
 
 /// `lubricant.viscosity_mpas`.
@@ -132,11 +132,27 @@ pub const LUBRICANT_CAVITATION_MODEL: Key = Key {
     section: "lubricant",
     name: "cavitation_model",
     label: "Cavitation model",
-    tooltip: "Swift–Stieber (Reynolds) exit condition.",
+    tooltip: "Swift–Stieber (Reynolds) exit condition, or the mass-conserving Elrod–Adams film (rupture and reformation, starvation).",
     unit: "",
-    kind: Kind::Choice(&["swift_stieber"]),
+    kind: Kind::Choice(&["swift_stieber", "mass_conserving"]),
     rule: None,
     optional: None,
+};
+
+/// `lubricant.oil_supply_um`.
+pub const LUBRICANT_OIL_SUPPLY_UM: Key = Key {
+    section: "lubricant",
+    name: "oil_supply_um",
+    label: "Oil supply",
+    tooltip: "Optional: oil film on the liner ahead of the ring (mass-conserving film); not set: a fully flooded inlet.",
+    unit: "µm",
+    kind: Kind::Real {
+        lo: 0.0,
+        hi: 1000.0,
+        open_lo: true,
+    },
+    rule: None,
+    optional: Some(Start::Real(0.3)),
 };
 
 /// `temperature.liner_tdc_c`.

@@ -1,0 +1,65 @@
+//! The mass-conserving film in whole cycles (docs/model.md §12.5): the
+//! motored preset runs with `lubricant.cavitation_model = "mass_conserving"`
+//! flooded and starved (`lubricant.oil_supply_um = 0.3`) with the rigid and
+//! the flexible ring; the starved ring has the thinner minimum film and a
+//! starved inlet, and the cycle's oil balance closes (each step's node
+//! equations telescope, so to round-off: 1e−6 leaves eight decades).
+
+use ringlab::model::solve;
+use ringlab::preset::{load_preset, to_params};
+
+const PRESET: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/presets/crf450r_motored.toml");
+
+fn run(model: &str, supply: Option<f64>) -> ringlab::model::Summary {
+    let mut sets = vec![
+        format!("model.kind=\"{model}\""),
+        "lubricant.cavitation_model=\"mass_conserving\"".to_string(),
+    ];
+    if let Some(s) = supply {
+        sets.push(format!("lubricant.oil_supply_um={s}"));
+    }
+    let p = to_params(&load_preset(PRESET, &sets).expect("preset")).expect("valid");
+    solve(p).expect("runs to the end").summary
+}
+
+#[test]
+fn motored_preset_flooded_and_starved_in_both_ring_models() {
+    for model in ["rigid", "flexible"] {
+        let flooded = run(model, None);
+        let starved = run(model, Some(0.3));
+        for s in [&flooded, &starved] {
+            assert!(
+                s.oil_mass_balance_error < 1e-6,
+                "{model}: oil balance {}",
+                s.oil_mass_balance_error
+            );
+            assert!(s.mean_power_friction_W.is_finite() && s.min_h_um > 0.0);
+        }
+        assert_eq!(flooded.starved_fraction, 0.0, "{model}: flooded inlet");
+        assert!(starved.starved_fraction > 0.0, "{model}: a starved inlet");
+        assert!(
+            starved.min_h_um < flooded.min_h_um,
+            "{model}: starved {} µm, flooded {} µm",
+            starved.min_h_um,
+            flooded.min_h_um
+        );
+        // The oil the ring leaves behind cannot exceed what it finds: with
+        // the inflow (U/2) h_oil of the inlet condition, half the supply.
+        assert!(starved.mean_oil_left_um <= 0.5 * 0.3 * (1.0 + 1e-6) + 1e-9);
+    }
+}
+
+/// A Swift–Stieber film has no oil balance: the summary says so (NaN), and
+/// an oil supply without the mass-conserving film is refused.
+#[test]
+fn swift_stieber_has_no_oil_values_and_refuses_a_supply() {
+    let p = to_params(&load_preset(PRESET, &[]).expect("preset")).expect("valid");
+    let s = solve(p).expect("runs").summary;
+    assert!(s.starved_fraction.is_nan() && s.oil_mass_balance_error.is_nan());
+    let lp = load_preset(PRESET, &["lubricant.oil_supply_um=0.3".to_string()]).expect("parses");
+    let e = to_params(&lp).expect_err("refused").to_string();
+    assert!(
+        e.contains("lubricant.oil_supply_um") && e.contains("mass_conserving"),
+        "{e}"
+    );
+}
