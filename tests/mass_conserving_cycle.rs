@@ -43,9 +43,13 @@ fn motored_preset_flooded_and_starved_in_both_ring_models() {
             starved.min_h_um,
             flooded.min_h_um
         );
-        // The oil the ring leaves behind cannot exceed what it finds: with
-        // the inflow (U/2) h_oil of the inlet condition, half the supply.
-        assert!(starved.mean_oil_left_um <= 0.5 * 0.3 * (1.0 + 1e-6) + 1e-9);
+        // The oil the ring leaves behind cannot exceed what it finds: the
+        // inflow is the liner layer's U h_oil, so at most the supply.
+        assert!(
+            starved.mean_oil_left_um <= 0.3 * (1.0 + 1e-6),
+            "{model}: leaves {} µm of 0.3",
+            starved.mean_oil_left_um
+        );
     }
 }
 

@@ -35,9 +35,12 @@
 //! # Starvation
 //!
 //! With an oil supply h_oil on the liner ahead of the ring, the inlet edge
-//! node (upstream: the top edge for U > 0) has θ = min(1, h_oil/h_edge),
-//! so the inflow is (U/2) ρ h_oil per unit length instead of a flooded
-//! (U/2) ρ h_edge (θ_f h = h_oil at the inlet edge).
+//! node (upstream: the top edge for U > 0) has θ = min(1, 2 h_oil/h_edge),
+//! so the inflow is U ρ h_oil per unit length, the flux of the oil layer
+//! the liner carries past the ring at U, instead of a flooded (U/2) ρ
+//! h_edge. (θ h = h_oil in the film's Couette form (U/2) θ h would take in
+//! half the layer's flux: a ring leaving h_left = q_out/U behind would then
+//! lose half the oil at every pass.)
 //!
 //! # Cavity pressure
 //!
@@ -189,7 +192,7 @@ impl ReynoldsSolver {
         let u = prob.sliding_m_s;
         let inlet = if u >= 0.0 { 0 } else { n - 1 };
         mc.inlet_fraction = match mc.supply_m {
-            Some(s) if u != 0.0 => (s / h[inlet]).clamp(0.0, 1.0),
+            Some(s) if u != 0.0 => (2.0 * s / h[inlet]).clamp(0.0, 1.0),
             _ => 1.0,
         };
         let mut steps = 0;
@@ -288,7 +291,7 @@ impl ReynoldsSolver {
         let mut pc = vec![p_c; n];
         // Start from the last partition (warm), the edges always full.
         let edge_fraction = |j: usize| match mc.supply_m {
-            Some(s) => (s / h[j]).clamp(0.0, 1.0),
+            Some(s) => (2.0 * s / h[j]).clamp(0.0, 1.0),
             None => 1.0,
         };
         let (frac_top, frac_bot) = (edge_fraction(0), edge_fraction(n - 1));
