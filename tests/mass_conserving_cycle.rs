@@ -67,3 +67,35 @@ fn swift_stieber_has_no_oil_values_and_refuses_a_supply() {
         "{e}"
     );
 }
+
+/// Oil transport (docs/model.md §12.5): the ring reads the liner's film
+/// ahead and leaves its own behind; both ring models run the motored
+/// preset with it, the cycle's oil balance closes, and the liner keeps a
+/// film between nothing and the oil control ring's (1 µm by default: the
+/// only source of oil once the start-up film is redistributed).
+#[test]
+fn motored_preset_with_oil_transport_in_both_ring_models() {
+    for model in ["rigid", "flexible"] {
+        let sets = [
+            format!("model.kind=\"{model}\""),
+            "lubricant.cavitation_model=\"mass_conserving\"".to_string(),
+            "lubricant.oil_transport=true".to_string(),
+            "numerics.max_cycles=4".to_string(),
+        ];
+        let p = to_params(&load_preset(PRESET, &sets).expect("preset")).expect("valid");
+        let r = solve(p).expect("runs to the end");
+        let s = &r.summary;
+        assert!(
+            s.oil_mass_balance_error < 1e-6,
+            "{model}: {}",
+            s.oil_mass_balance_error
+        );
+        assert!(
+            s.mean_liner_oil_um > 0.0 && s.mean_liner_oil_um <= 1.0 + 1e-9,
+            "{model}: liner film {} µm",
+            s.mean_liner_oil_um
+        );
+        assert!(r.frames.iter().all(|f| f.oil_supply_m.is_finite()));
+        assert!(s.starved_fraction > 0.0);
+    }
+}

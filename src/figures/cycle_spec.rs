@@ -177,6 +177,7 @@ enum Plot {
     Pressure,
     Gas,
     Strain,
+    Oil,
 }
 
 /// Every line of the cycle plots: its plot, legend name, place among the
@@ -204,6 +205,20 @@ const LINES: &[(Plot, &str, usize, &str, f64)] = &[
         0,
         "ring_strain_energy_J",
         1e3,
+    ),
+    (
+        Plot::Oil,
+        "inlet film fraction",
+        0,
+        "inlet_film_fraction",
+        1.0,
+    ),
+    (
+        Plot::Oil,
+        "outlet film fraction",
+        1,
+        "outlet_film_fraction",
+        1.0,
     ),
 ];
 
@@ -271,6 +286,14 @@ pub fn cycle_specs(sources: &[Source<'_>], sigma_um: f64) -> Vec<PlotSpec> {
         series: Vec::new(),
         bands: Vec::new(),
     };
+    let mut oil = PlotSpec {
+        id: "oil",
+        title: "Oil film (mass-conserving film)".into(),
+        x_label: CRANK_LABEL.into(),
+        y_label: "film fraction (−)".into(),
+        series: Vec::new(),
+        bands: Vec::new(),
+    };
     for src in sources {
         for &(plot, what, idx, column, scale) in LINES {
             let spec = match plot {
@@ -280,6 +303,7 @@ pub fn cycle_specs(sources: &[Source<'_>], sigma_um: f64) -> Vec<PlotSpec> {
                 Plot::Pressure => &mut pressure,
                 Plot::Gas => &mut gas,
                 Plot::Strain => &mut strain,
+                Plot::Oil => &mut oil,
             };
             spec.series.extend(series(src, what, idx, column, scale));
         }
@@ -295,6 +319,9 @@ pub fn cycle_specs(sources: &[Source<'_>], sigma_um: f64) -> Vec<PlotSpec> {
     }
     if !strain.series.is_empty() {
         out.push(strain);
+    }
+    if !oil.series.is_empty() {
+        out.push(oil);
     }
     out
 }

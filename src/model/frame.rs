@@ -101,6 +101,10 @@ pub struct Frame {
     /// Mass-conserving film: the oil film the ring leaves on the liner,
     /// h_left = q_out/|U| (m); NaN at a reversal.
     pub oil_left_m: f64,
+    /// Oil transport: the liner's film just ahead of the ring, its supply
+    /// (m), and the mean film on the liner over the ring's travel (m).
+    pub oil_supply_m: f64,
+    pub liner_mean_oil_m: f64,
 }
 
 impl Frame {
@@ -152,6 +156,8 @@ impl Frame {
             oil_flow_bottom_kg_s: nan,
             oil_storage_kg_s: nan,
             oil_left_m: nan,
+            oil_supply_m: nan,
+            liner_mean_oil_m: nan,
         }
     }
 }

@@ -8,6 +8,7 @@ pub mod error;
 pub mod flexible;
 pub mod frame;
 pub mod history;
+pub mod liner_oil;
 pub mod oil_film;
 pub mod params;
 pub mod rigid;

@@ -180,6 +180,9 @@ pub struct Params {
     /// Oil film on the liner ahead of the ring (m), mass-conserving film;
     /// None: a fully flooded inlet.
     pub oil_supply_m: Option<f64>,
+    /// Oil transport along the liner: (the film the liner starts with, the
+    /// oil control ring's film below BDC) (m); None: no transport.
+    pub oil_transport: Option<(f64, f64)>,
     /// Liner temperature along the stroke.
     pub liner_temperature: LinerTemperature,
     /// Composite RMS roughness σ (m).

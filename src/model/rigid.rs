@@ -87,6 +87,11 @@ impl RigidRing {
         std::iter::once((self.rc.circ, &self.conj))
     }
 
+    /// The oil supply ahead of the ring (m), oil transport.
+    pub fn set_oil_supply(&mut self, supply_m: f64) {
+        self.conj.set_oil_supply(Some(supply_m));
+    }
+
     /// The clearance history.
     pub fn history(&self) -> &History {
         &self.history

@@ -11,6 +11,7 @@
 use super::error::SolveError;
 use super::flexible::FlexibleRing;
 use super::frame::{FieldFrame, Frame};
+use super::liner_oil::LinerOil;
 use super::params::{ModelKind, Params};
 use super::rigid::{Boundary, RigidRing};
 use super::step_context::StepContext;
@@ -197,6 +198,10 @@ pub struct CycleStepper {
     result: Option<CycleResult>,
     /// The last complete cycle while the run goes on.
     last_complete: Option<CycleResult>,
+    /// The oil film on the liner (oil transport), and the ring's position
+    /// at the last step (m).
+    liner_oil: Option<LinerOil>,
+    last_z_m: f64,
 }
 
 impl CycleStepper {
@@ -262,6 +267,10 @@ impl CycleStepper {
             capture: FieldCapture::None,
             result: None,
             last_complete: None,
+            liner_oil: params
+                .oil_transport
+                .map(|(initial, control)| LinerOil::new(params.engine.stroke_m, initial, control)),
+            last_z_m: f64::NAN,
             params,
         })
     }
@@ -411,6 +420,16 @@ impl CycleStepper {
         frame.p_top_pa = bc.p_top_pa;
         frame.p_bottom_pa = bc.p_bot_pa;
         frame.p_back_pa = bc.p_back_pa;
+        // Oil transport: the ring's supply is the liner's film just ahead
+        // (it travels at ds/dt = −U).
+        if let Some(lo) = &self.liner_oil {
+            let ahead = lo.ahead(s, -u);
+            frame.oil_supply_m = ahead;
+            match &mut self.ring {
+                RingState::Flexible(ring) => ring.set_oil_supply(ahead),
+                RingState::Rigid(ring) => ring.set_oil_supply(ahead),
+            }
+        }
         let field = match &mut self.ring {
             RingState::Flexible(ring) => {
                 ring.step(&ctx, &bc, &mut frame)?;
@@ -430,6 +449,13 @@ impl CycleStepper {
                 })
             }
         };
+        if let Some(lo) = &mut self.liner_oil {
+            if self.last_z_m.is_finite() {
+                lo.deposit(self.last_z_m, s, frame.oil_left_m);
+            }
+            frame.liner_mean_oil_m = lo.mean_m();
+        }
+        self.last_z_m = s;
         frame.friction_total_n = frame.friction_viscous_n + frame.friction_boundary_n;
         if let Some(g) = &mut self.gas {
             g.last_friction_n = frame.friction_total_n;
@@ -474,6 +500,10 @@ impl CycleStepper {
             };
             groups.push((vec![seat], 1.0));
             groups.push((vec![g.state.transient_left_s], dt_s));
+        }
+        // The liner's oil film (oil transport), against 1 nm.
+        if let Some(lo) = &self.liner_oil {
+            groups.push((lo.values().to_vec(), 1e-9));
         }
         groups
     }

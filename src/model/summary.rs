@@ -106,6 +106,9 @@ pub struct Summary {
     /// Mass-conserving film: the cycle-mean oil film the ring leaves on the
     /// liner, q_out/|U| (µm; reversals left out); NaN for Swift–Stieber.
     pub mean_oil_left_um: f64,
+    /// Oil transport: the cycle-mean film on the liner over the ring's
+    /// travel (µm); NaN without transport.
+    pub mean_liner_oil_um: f64,
     /// Wall time of the run (s), filled in by the caller that measured it.
     pub wall_time_s: f64,
 }
@@ -270,6 +273,7 @@ pub fn summarize(frames: &[Frame], ctx: &SummaryContext<'_>) -> Summary {
         starved_fraction: starved_fraction(frames),
         oil_mass_balance_error: oil_balance_error(frames),
         mean_oil_left_um: finite_mean(frames, |f| f.oil_left_m) * 1e6,
+        mean_liner_oil_um: finite_mean(frames, |f| f.liner_mean_oil_m) * 1e6,
         fraction_lower_flank: mean(frames, |f| {
             if f.ring_seat > 0.0 {
                 1.0

@@ -115,6 +115,8 @@ pub const COLUMNS: &[Column] = &[
     oil_col!("inlet_film_fraction", |f| f.inlet_film_fraction),
     oil_col!("outlet_film_fraction", |f| f.outlet_film_fraction),
     oil_col!("oil_left_um", |f| f.oil_left_m * 1e6),
+    oil_col!("oil_supply_um", |f| f.oil_supply_m * 1e6),
+    oil_col!("liner_mean_oil_um", |f| f.liner_mean_oil_m * 1e6),
     oil_col!("oil_flow_top_kg_s", |f| f.oil_flow_top_kg_s),
     oil_col!("oil_flow_bottom_kg_s", |f| f.oil_flow_bottom_kg_s),
     oil_col!("oil_storage_kg_s", |f| f.oil_storage_kg_s),

@@ -141,6 +141,14 @@ impl Conjunction {
         }
     }
 
+    /// The oil supply ahead of the ring (m; None: flooded), mass-conserving
+    /// film.
+    pub fn set_oil_supply(&mut self, supply_m: Option<f64>) {
+        if let Some(mc) = self.solver.mass_conserving_mut() {
+            mc.supply_m = supply_m;
+        }
+    }
+
     /// The last solve's film fraction becomes the one the next step starts
     /// from (mass-conserving film).
     pub fn commit_step(&mut self) {

@@ -201,6 +201,12 @@ pub struct LubricantSection {
     /// only; absent: a fully flooded inlet.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub oil_supply_um: Option<f64>,
+    /// Oil transport along the liner (mass-conserving film): the ring reads
+    /// the liner's film ahead and leaves its own behind.
+    pub oil_transport: bool,
+    /// Film the oil control ring leaves on the liner below BDC (µm), with
+    /// oil transport.
+    pub oil_control_supply_um: f64,
 }
 
 impl Default for LubricantSection {
@@ -216,6 +222,8 @@ impl Default for LubricantSection {
             piezo_viscous: true,
             cavitation_model: "swift_stieber".into(),
             oil_supply_um: None,
+            oil_transport: false,
+            oil_control_supply_um: 1.0,
         }
     }
 }

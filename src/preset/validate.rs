@@ -344,6 +344,22 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
         }
         None => None,
     };
+    let control_m = c.real(
+        &keys::LUBRICANT_OIL_CONTROL_SUPPLY_UM,
+        l.oil_control_supply_um,
+    )? * 1e-6;
+    let oil_transport = if l.oil_transport {
+        if cavitation != CavitationModel::MassConserving {
+            return Err(c.fail(
+                &keys::LUBRICANT_OIL_TRANSPORT.path(),
+                "true",
+                "only with lubricant.cavitation_model = \"mass_conserving\"",
+            ));
+        }
+        Some((oil_supply_m.unwrap_or(control_m), control_m))
+    } else {
+        None
+    };
     if cavitation == CavitationModel::MassConserving && f.surface.elastic_deflection {
         return Err(c.fail(
             &keys::LUBRICANT_CAVITATION_MODEL.path(),
@@ -515,6 +531,7 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
         cavitation_pressure_pa: p_cav,
         cavitation,
         oil_supply_m,
+        oil_transport,
         liner_temperature: LinerTemperature::Linear {
             tdc_k: t_tdc + C_TO_K,
             bdc_k: t_bdc + C_TO_K,

@@ -265,6 +265,14 @@ impl FlexibleRing {
         }
     }
 
+    /// The oil supply ahead of the ring (m), the same round the ring, oil
+    /// transport.
+    pub fn set_oil_supply(&mut self, supply_m: f64) {
+        for s in &mut self.stations {
+            s.set_oil_supply(Some(supply_m));
+        }
+    }
+
     /// Station angles θ (rad), θ = 0 at the middle of the end gap.
     pub fn stations_theta_rad(&self) -> &[f64] {
         &self.theta

@@ -192,8 +192,8 @@ impl ReynoldsSolver {
         let u = prob.sliding_m_s;
         let inlet = if u >= 0.0 { 0 } else { n - 1 };
         mc.inlet_fraction = match mc.supply_m {
-            Some(s) if u != 0.0 => (2.0 * s / h[inlet]).clamp(0.0, 1.0),
-            _ => 1.0,
+            Some(s) => (2.0 * s / h[inlet]).clamp(0.0, 1.0),
+            None => 1.0,
         };
         let mut steps = 0;
         let mut change = 0.0;

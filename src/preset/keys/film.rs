@@ -155,6 +155,34 @@ pub const LUBRICANT_OIL_SUPPLY_UM: Key = Key {
     optional: Some(Start::Real(0.3)),
 };
 
+/// `lubricant.oil_transport`.
+pub const LUBRICANT_OIL_TRANSPORT: Key = Key {
+    section: "lubricant",
+    name: "oil_transport",
+    label: "Oil transport",
+    tooltip: "Mass-conserving film: the liner carries an oil film along the stroke; the ring reads it ahead and leaves its own behind, cycle after cycle (starting from the oil supply, or the oil control ring's film).",
+    unit: "",
+    kind: Kind::Flag,
+    rule: None,
+    optional: None,
+};
+
+/// `lubricant.oil_control_supply_um`.
+pub const LUBRICANT_OIL_CONTROL_SUPPLY_UM: Key = Key {
+    section: "lubricant",
+    name: "oil_control_supply_um",
+    label: "Oil control ring film",
+    tooltip: "With oil transport: the film the oil control ring leaves on the liner below the top ring's BDC (assumed).",
+    unit: "µm",
+    kind: Kind::Real {
+        lo: 0.0,
+        hi: 1000.0,
+        open_lo: true,
+    },
+    rule: None,
+    optional: None,
+};
+
 /// `temperature.liner_tdc_c`.
 pub const TEMPERATURE_LINER_TDC_C: Key = Key {
     section: "temperature",
