@@ -163,3 +163,27 @@ fn starvation_moves_the_onset_in_and_thins_the_film() {
         "the onset moved towards the contact"
     );
 }
+
+/// Grid refinement of the starved film (0.5 µm supply, 0.4 µm clearance):
+/// the load converges, the error against 1281 nodes shrinking by at least
+/// 1.5× per doubling (about first order is expected: the film fraction is
+/// upwinded and the meniscus falls between nodes; measured 2.3, 2.5, 3.1)
+/// and the change from 321 to 641 nodes below 2 % (measured 0.14 %; the
+/// default 81-node grid is 1.2 % from the finest).
+#[test]
+fn starved_load_converges_under_refinement() {
+    let load = |n: usize| {
+        let mut s = solver(n);
+        s.set_mass_conserving(true, Some(0.5e-6));
+        let h = film(&s, 0.4e-6);
+        let prob = problem(&h, 8.0, 0.0, P_AMB, P_AMB, P_AMB);
+        s.solve(&prob).expect("solves").load_n_per_m - P_AMB * B
+    };
+    let w: Vec<f64> = [81, 161, 321, 641, 1281].iter().map(|&n| load(n)).collect();
+    let reference = w[4];
+    let err: Vec<f64> = w[..4].iter().map(|v| (v - reference).abs()).collect();
+    for k in 0..3 {
+        assert!(err[k] >= 1.5 * err[k + 1], "errors {err:?} (loads {w:?})");
+    }
+    assert!((w[3] - w[2]).abs() / w[3] < 0.02, "loads {w:?}");
+}
