@@ -188,6 +188,8 @@ fn synthetic(p: &Params) -> (FieldFrame, Vec<f64>, Vec<f64>) {
         h_m: vec![1e-6; n],
         p_pa: pp,
         cavitated: vec![false; n],
+        film_fraction: vec![1.0; n],
+        starved: vec![false; n],
         deflection_m: vec![0.0; stations.len()],
     };
     (f, nodes, stations)

@@ -174,6 +174,11 @@ pub struct FieldFrame {
     pub p_pa: Vec<f32>,
     /// Cavitated nodes.
     pub cavitated: Vec<bool>,
+    /// Film fraction θ at the nodes (−): 1 in a full film.
+    pub film_fraction: Vec<f32>,
+    /// Nodes of a starved inlet's partly filled zone (mass-conserving
+    /// film), as against a cavity behind the film.
+    pub starved: Vec<bool>,
     /// Ring deflection Δ at the stations (m).
     pub deflection_m: Vec<f32>,
 }

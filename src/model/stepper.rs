@@ -444,6 +444,8 @@ impl CycleStepper {
                         h_m: c.film_thickness_m().iter().map(|&v| v as f32).collect(),
                         p_pa: c.film().pressure_pa().iter().map(|&v| v as f32).collect(),
                         cavitated: c.film().cavitated().to_vec(),
+                        film_fraction: c.film().film_fraction().iter().map(|&v| v as f32).collect(),
+                        starved: c.film().starved_nodes(),
                         deflection_m: vec![0.0],
                     }
                 })

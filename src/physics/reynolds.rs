@@ -392,6 +392,29 @@ impl ReynoldsSolver {
         self.mass_conserving = on.then(|| Box::new(MassConserving::new(self.n, supply_m)));
     }
 
+    /// The nodes of a starved inlet's partly filled zone (the cavitated
+    /// nodes from the inlet edge to the first full one) in the last
+    /// mass-conserving solve; all false otherwise.
+    pub fn starved_nodes(&self) -> Vec<bool> {
+        let mut out = vec![false; self.n];
+        if let Some(mc) = self.mass_conserving.as_deref() {
+            if mc.inlet_fraction < 1.0 {
+                let order: Vec<usize> = if mc.inlet_is_top {
+                    (1..self.n - 1).collect()
+                } else {
+                    (1..self.n - 1).rev().collect()
+                };
+                for i in order {
+                    if !self.active[i] {
+                        break;
+                    }
+                    out[i] = true;
+                }
+            }
+        }
+        out
+    }
+
     /// The mass-conserving film's state, if that model is on.
     pub fn mass_conserving(&self) -> Option<&MassConserving> {
         self.mass_conserving.as_deref()

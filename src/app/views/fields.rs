@@ -117,6 +117,7 @@ pub fn field_map_ui(
     let row_h = plot.height() / ns as f32;
     let grey = Color32::from_gray(150);
     let hatch = Stroke::new(1.0, Color32::from_gray(90));
+    let starved_dot = Color32::from_rgb(40, 110, 230);
     for j in 0..ns {
         let y0 = plot.top() + j as f32 * row_h;
         for i in 0..nx {
@@ -133,6 +134,13 @@ pub fn field_map_ui(
                 viridis((v - lo) / (hi - lo))
             };
             painter.rect_filled(cell, 0.0, col);
+            // A partly filled cell darkens with the oil it lacks (film
+            // fraction θ; 1 in a full film).
+            let theta = field.film_fraction.get(k).copied().unwrap_or(1.0);
+            if cav && theta < 1.0 {
+                let a = (140.0 * (1.0 - theta.clamp(0.0, 1.0))) as u8;
+                painter.rect_filled(cell, 0.0, Color32::from_black_alpha(a));
+            }
         }
     }
     // hatch the cavitated region: diagonal lines clipped to cavitated cells
@@ -140,7 +148,15 @@ pub fn field_map_ui(
         let y0 = plot.top() + j as f32 * row_h;
         for i in 0..nx {
             let k = j * nx + i;
-            if field.cavitated.get(k).copied().unwrap_or(false) {
+            let starved = field.starved.get(k).copied().unwrap_or(false);
+            if starved {
+                // A starved inlet's partly filled zone: dotted, not hatched.
+                let cell = Rect::from_min_max(
+                    Pos2::new(sx(xe[i]), y0),
+                    Pos2::new(sx(xe[i + 1]), y0 + row_h),
+                );
+                painter.circle_filled(cell.center(), 1.0, starved_dot);
+            } else if field.cavitated.get(k).copied().unwrap_or(false) {
                 let cell = Rect::from_min_max(
                     Pos2::new(sx(xe[i]), y0),
                     Pos2::new(sx(xe[i + 1]), y0 + row_h),
@@ -251,10 +267,17 @@ pub fn field_map_ui(
         text,
     );
     if field.cavitated.iter().any(|c| *c) {
+        let starved = field.starved.iter().any(|c| *c);
+        let label = if starved {
+            "hatched: cavitated · blue dots: starved inlet · darker: less oil"
+        } else {
+            "hatched: cavitated · darker: less oil"
+        };
+        // Above the map, right-aligned (the title is on the left).
         painter.text(
-            Pos2::new(lg.left() - 4.0, rect.bottom() - 2.0),
-            Align2::LEFT_BOTTOM,
-            "hatched: cavitated",
+            Pos2::new(plot.right(), plot.top() - 2.0),
+            Align2::RIGHT_BOTTOM,
+            label,
             small,
             grey,
         );

@@ -320,17 +320,23 @@ impl FlexibleRing {
         let mut h = Vec::new();
         let mut p = Vec::new();
         let mut cav = Vec::new();
+        let mut frac = Vec::new();
+        let mut starved = Vec::new();
         for &r in &self.work.rep {
             let s = &self.stations[r];
             h.extend(s.film_thickness_m().iter().map(|&v| v as f32));
             p.extend(s.film().pressure_pa().iter().map(|&v| v as f32));
             cav.extend_from_slice(s.film().cavitated());
+            frac.extend(s.film().film_fraction().iter().map(|&v| v as f32));
+            starved.extend(s.film().starved_nodes());
         }
         FieldFrame {
             crank_deg,
             h_m: h,
             p_pa: p,
             cavitated: cav,
+            film_fraction: frac,
+            starved,
             deflection_m: self.work.delta.iter().map(|&v| v as f32).collect(),
         }
     }

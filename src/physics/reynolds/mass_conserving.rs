@@ -100,6 +100,8 @@ pub struct MassConserving {
     pub storage_kg_m_s: f64,
     /// Inlet edge film fraction of the last solve.
     pub inlet_fraction: f64,
+    /// Whether the inlet of the last solve was the top edge (U ≥ 0).
+    pub inlet_is_top: bool,
     /// Oil fraction of what flows into the film through each edge face
     /// (top, bottom): 1 where the flow leaves the film or the edge is
     /// flooded, the edge's film fraction h_oil/h_edge where a starved
@@ -125,6 +127,7 @@ impl MassConserving {
             flow_bottom_kg_m_s: 0.0,
             storage_kg_m_s: 0.0,
             inlet_fraction: 1.0,
+            inlet_is_top: true,
             edge_weight: [1.0; 2],
             a: vec![0.0; n],
             b: vec![0.0; n],
@@ -191,6 +194,7 @@ impl ReynoldsSolver {
         // Inlet edge film fraction (starvation).
         let u = prob.sliding_m_s;
         let inlet = if u >= 0.0 { 0 } else { n - 1 };
+        mc.inlet_is_top = u >= 0.0;
         mc.inlet_fraction = match mc.supply_m {
             Some(s) => (2.0 * s / h[inlet]).clamp(0.0, 1.0),
             None => 1.0,
