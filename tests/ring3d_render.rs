@@ -190,6 +190,7 @@ fn synthetic(p: &Params) -> (FieldFrame, Vec<f64>, Vec<f64>) {
         cavitated: vec![false; n],
         film_fraction: vec![1.0; n],
         starved: vec![false; n],
+        liner_oil_m: Vec::new(),
         deflection_m: vec![0.0; stations.len()],
     };
     (f, nodes, stations)

@@ -179,6 +179,9 @@ pub struct FieldFrame {
     /// Nodes of a starved inlet's partly filled zone (mass-conserving
     /// film), as against a cavity behind the film.
     pub starved: Vec<bool>,
+    /// Oil transport: the liner's oil film on equal intervals over the
+    /// ring's travel, TDC to BDC position (m); empty without transport.
+    pub liner_oil_m: Vec<f32>,
     /// Ring deflection Δ at the stations (m).
     pub deflection_m: Vec<f32>,
 }

@@ -446,6 +446,7 @@ impl CycleStepper {
                         cavitated: c.film().cavitated().to_vec(),
                         film_fraction: c.film().film_fraction().iter().map(|&v| v as f32).collect(),
                         starved: c.film().starved_nodes(),
+                        liner_oil_m: Vec::new(),
                         deflection_m: vec![0.0],
                     }
                 })
@@ -457,6 +458,12 @@ impl CycleStepper {
             }
             frame.liner_mean_oil_m = lo.mean_m();
         }
+        let field = field.map(|mut f| {
+            if let Some(lo) = &self.liner_oil {
+                f.liner_oil_m = lo.values().iter().map(|&v| v as f32).collect();
+            }
+            f
+        });
         self.last_z_m = s;
         frame.friction_total_n = frame.friction_viscous_n + frame.friction_boundary_n;
         if let Some(g) = &mut self.gas {

@@ -142,11 +142,21 @@ impl ExplorerApp {
                     Vec2::new(left_w, h),
                 );
                 let fit_h = (ui.available_height() - 8.0).max(140.0);
-                crate::app::views::conform_plot::bore_fit_ui(
-                    ui,
-                    self.editor.params(),
-                    Vec2::new(left_w, fit_h),
-                );
+                match field.filter(|f| !f.liner_oil_m.is_empty()) {
+                    // With oil transport, the liner's film in its place.
+                    Some(f) => crate::app::views::liner_oil_plot::liner_oil_ui(
+                        ui,
+                        &f.liner_oil_m,
+                        run.params.engine.stroke_m,
+                        frame.map(|fr| fr.piston_displacement_m),
+                        Vec2::new(left_w, fit_h),
+                    ),
+                    None => crate::app::views::conform_plot::bore_fit_ui(
+                        ui,
+                        self.editor.params(),
+                        Vec2::new(left_w, fit_h),
+                    ),
+                }
             });
             ui.vertical(|ui| {
                 let w = ui.available_width();

@@ -13,6 +13,7 @@ pub mod conform_plot;
 pub mod cycle_plots;
 pub mod export;
 pub mod fields;
+pub mod liner_oil_plot;
 pub mod modes;
 pub mod params_panel;
 pub mod polar;

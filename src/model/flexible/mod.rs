@@ -337,6 +337,7 @@ impl FlexibleRing {
             cavitated: cav,
             film_fraction: frac,
             starved,
+            liner_oil_m: Vec::new(),
             deflection_m: self.work.delta.iter().map(|&v| v as f32).collect(),
         }
     }
