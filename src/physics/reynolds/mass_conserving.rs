@@ -14,8 +14,9 @@
 //! F_{i+½} = −k_{i+½} (p_{i+1} − p_i) + (U/2) (ρh)_{i+½} θ_up(i+½)
 //! ```
 //!
-//! k = ρ h̄³/(12 η Δx) the face conductance, θ_up the film fraction of the
-//! face's upstream node (first-order upwind in θ only), θ⁰ the film fraction
+//! k = ρ h̄³/(12 η Δx) the face conductance (zero between two partly filled
+//! nodes, Elrod's switch: the gas between them carries no oil), θ_up the
+//! film fraction of the face's upstream node (first-order upwind in θ only), θ⁰ the film fraction
 //! at the end of the last accepted step and h⁰ = h − Δt ∂h/∂t the film
 //! there (backward Euler). Where every node is full (θ = θ⁰ = 1) these are
 //! the Swift–Stieber solver's equations term for term, so a flooded film
@@ -107,6 +108,9 @@ pub struct MassConserving {
     /// flooded, the edge's film fraction h_oil/h_edge where a starved
     /// edge's pressure pushes fluid in (gas with that much oil).
     edge_weight: [f64; 2],
+    /// Film fraction of the oil at each edge (top, bottom): 1 flooded,
+    /// min(1, 2 h_oil/h_edge) starved.
+    edge_fraction: [f64; 2],
     a: Vec<f64>,
     b: Vec<f64>,
     c: Vec<f64>,
@@ -129,6 +133,7 @@ impl MassConserving {
             inlet_fraction: 1.0,
             inlet_is_top: true,
             edge_weight: [1.0; 2],
+            edge_fraction: [1.0; 2],
             a: vec![0.0; n],
             b: vec![0.0; n],
             c: vec![0.0; n],
@@ -262,6 +267,22 @@ impl ReynoldsSolver {
         })
     }
 
+    /// Whether the face between nodes i and i + 1 joins two partly filled
+    /// nodes (cavitated, or a starved edge), across which no pressure flow
+    /// carries oil.
+    fn gas_face(mc: &MassConserving, i: usize, n: usize) -> bool {
+        let gas = |j: usize| {
+            if j == 0 {
+                mc.edge_fraction[0] < 1.0
+            } else if j == n - 1 {
+                mc.edge_fraction[1] < 1.0
+            } else {
+                mc.cav[j]
+            }
+        };
+        gas(i) && gas(i + 1)
+    }
+
     /// θ at node j: the inlet fraction at the inlet edge, 1 at the other
     /// edge, the unknown or 1 inside.
     fn theta_at(mc: &MassConserving, j: usize, n: usize, u: f64) -> f64 {
@@ -299,6 +320,7 @@ impl ReynoldsSolver {
             None => 1.0,
         };
         let (frac_top, frac_bot) = (edge_fraction(0), edge_fraction(n - 1));
+        mc.edge_fraction = [frac_top, frac_bot];
         let weights = |p: &[f64]| {
             [
                 if p[0] > p[1] { frac_top } else { 1.0 },
@@ -338,8 +360,18 @@ impl ReynoldsSolver {
                 pc[i] = prob.p_bot_pa;
             }
             for i in 1..n - 1 {
-                let km = self.k_half[i - 1];
-                let kp = self.k_half[i];
+                // No pressure flow between two partly filled nodes (Elrod's
+                // switch): the gas between them carries no oil.
+                let km = if Self::gas_face(mc, i - 1, n) {
+                    0.0
+                } else {
+                    self.k_half[i - 1]
+                };
+                let kp = if Self::gas_face(mc, i, n) {
+                    0.0
+                } else {
+                    self.k_half[i]
+                };
                 let rm = u2 * self.rhoh_half[i - 1];
                 let rp = u2 * self.rhoh_half[i];
                 let vol = self.wgt[i] * self.rho[i];
@@ -479,7 +511,8 @@ impl ReynoldsSolver {
             } else {
                 1.0
             };
-            -w * self.k_half[i] * (self.p[i + 1] - self.p[i])
+            let g = if Self::gas_face(mc, i, n) { 0.0 } else { 1.0 };
+            -g * w * self.k_half[i] * (self.p[i + 1] - self.p[i])
                 + u2 * self.rhoh_half[i] * Self::theta_at(mc, up, n, prob.sliding_m_s)
         };
         let (top, bottom) = (flux(0), flux(n - 2));
@@ -525,8 +558,14 @@ impl ReynoldsSolver {
             let rho_m = self.rhoh_half[i - 1] / hm;
             let rho_p = self.rhoh_half[i] / hp;
             let (up_p, up_m) = if upwind_left { (i, i - 1) } else { (i + 1, i) };
-            let wm = if i == 1 { mc.edge_weight[0] } else { 1.0 };
-            let wp = if i == n - 2 { mc.edge_weight[1] } else { 1.0 };
+            let gm = if Self::gas_face(mc, i - 1, n) {
+                0.0
+            } else {
+                1.0
+            };
+            let gp = if Self::gas_face(mc, i, n) { 0.0 } else { 1.0 };
+            let wm = gm * if i == 1 { mc.edge_weight[0] } else { 1.0 };
+            let wp = gp * if i == n - 2 { mc.edge_weight[1] } else { 1.0 };
             let mut dr = 3.0 * wm * self.k_half[i - 1] / hm * (pj(i) - pj(i - 1))
                 + 3.0 * wp * self.k_half[i] / hp * (pj(i) - pj(i + 1))
                 + u2 * (rho_p * th(up_p) - rho_m * th(up_m));
