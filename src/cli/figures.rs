@@ -66,10 +66,12 @@ impl Csv {
     }
 
     fn num(&self, row: &[String], name: &str) -> f64 {
-        self.col(name)
-            .and_then(|i| row.get(i))
-            .and_then(|v| v.parse().ok())
-            .unwrap_or(f64::NAN)
+        self.col(name).map_or(f64::NAN, |i| Self::at(row, i))
+    }
+
+    /// Column `i` of `row` as a number (NaN if absent or not a number).
+    fn at(row: &[String], i: usize) -> f64 {
+        row.get(i).and_then(|v| v.parse().ok()).unwrap_or(f64::NAN)
     }
 }
 
@@ -88,8 +90,8 @@ pub(crate) fn emit(
 /// by the same names.
 impl CycleTable for Csv {
     fn column(&self, name: &str) -> Option<Vec<f64>> {
-        self.col(name)?;
-        Some(self.rows.iter().map(|r| self.num(r, name)).collect())
+        let i = self.col(name)?;
+        Some(self.rows.iter().map(|r| Self::at(r, i)).collect())
     }
 }
 

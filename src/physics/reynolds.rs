@@ -509,22 +509,33 @@ impl ReynoldsSolver {
         }
     }
 
-    fn solve_from_current(&mut self, prob: &FilmProblem<'_>) -> Result<FilmSummary, FilmError> {
-        let n = self.n;
-        for (node, &h) in prob.h_m.iter().enumerate().take(n) {
-            if !(h > 0.0 && h.is_finite()) {
-                return Err(FilmError::NonPositiveFilm { node, h_m: h });
+    /// A film positive and finite at every node, or the first node where
+    /// it is not.
+    fn check_film(&self, h: &[f64]) -> Result<(), FilmError> {
+        for (node, &v) in h.iter().enumerate().take(self.n) {
+            if !(v > 0.0 && v.is_finite()) {
+                return Err(FilmError::NonPositiveFilm { node, h_m: v });
             }
         }
-        let p_c = prob.p_cav_pa.min(prob.p_top_pa).min(prob.p_bot_pa);
-        let scale = prob.p_top_pa.abs().max(prob.p_bot_pa.abs()).max(1.0);
+        Ok(())
+    }
+
+    /// Without a warm start, the linear field between the edge pressures.
+    fn start_pressure(&mut self, prob: &FilmProblem<'_>) {
         if !self.have_pressure {
-            // Linear initial field between the edge pressures.
+            let n = self.n;
             for i in 0..n {
                 let t = i as f64 / (n - 1) as f64;
                 self.p[i] = prob.p_top_pa + t * (prob.p_bot_pa - prob.p_top_pa);
             }
         }
+    }
+
+    fn solve_from_current(&mut self, prob: &FilmProblem<'_>) -> Result<FilmSummary, FilmError> {
+        self.check_film(prob.h_m)?;
+        let p_c = prob.p_cav_pa.min(prob.p_top_pa).min(prob.p_bot_pa);
+        let scale = prob.p_top_pa.abs().max(prob.p_bot_pa.abs()).max(1.0);
+        self.start_pressure(prob);
         match self.elastic.take() {
             None => self.iterate(prob, None, p_c, scale, true),
             Some(mut c) => {

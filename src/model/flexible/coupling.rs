@@ -506,11 +506,12 @@ impl FlexibleRing {
             let r = self.work.rep[j];
             if r == j {
                 self.stations[j].commit_step();
-            } else if let Some(theta) = self.stations[r]
-                .committed_film_fraction()
-                .map(<[f64]>::to_vec)
-            {
-                self.stations[j].set_committed_film_fraction(&theta);
+            } else {
+                // rep[j] < j: its film fraction is already committed.
+                let (done, rest) = self.stations.split_at_mut(j);
+                if let Some(theta) = done[r].committed_film_fraction() {
+                    rest[0].set_committed_film_fraction(theta);
+                }
             }
         }
     }

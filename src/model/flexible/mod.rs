@@ -359,12 +359,6 @@ impl FlexibleRing {
     ) -> Result<(), SolveError> {
         let start_state = self.state.clone();
         let start_history = self.history;
-        // The mass-conserving films' state at the start of the step.
-        let start_films: Vec<Vec<f64>> = self
-            .stations
-            .iter()
-            .filter_map(|s| s.committed_film_fraction().map(<[f64]>::to_vec))
-            .collect();
         let first = match self.step_once(ctx, bc, frame) {
             Ok(()) => {
                 self.last_step = Some((*ctx, *bc));
@@ -374,6 +368,14 @@ impl FlexibleRing {
             Err(e) if e.may_pass_with_smaller_steps() => e,
             Err(e) => return Err(e),
         };
+        // The mass-conserving films' state at the start of the step: a
+        // failed step commits nothing, so it is still theirs (kept only
+        // now, off the path of a step that passes first time).
+        let start_films: Vec<Vec<f64>> = self
+            .stations
+            .iter()
+            .filter_map(|s| s.committed_film_fraction().map(<[f64]>::to_vec))
+            .collect();
         // The first step has no previous one: its sub-steps hold its state.
         let (prev_ctx, prev_bc) = self.last_step.unwrap_or((*ctx, *bc));
         let mut last_err = first;

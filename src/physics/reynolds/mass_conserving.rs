@@ -111,10 +111,17 @@ pub struct MassConserving {
     /// Film fraction of the oil at each edge (top, bottom): 1 flooded,
     /// min(1, 2 h_oil/h_edge) starved.
     edge_fraction: [f64; 2],
+    /// The rows of the last partition (lower, diagonal, upper, right-hand
+    /// side) and the Thomas algorithm's work and solution.
     a: Vec<f64>,
     b: Vec<f64>,
     c: Vec<f64>,
     d: Vec<f64>,
+    cp: Vec<f64>,
+    dp: Vec<f64>,
+    z: Vec<f64>,
+    /// Each node's cavity pressure in the current partition (Pa).
+    pc: Vec<f64>,
 }
 
 impl MassConserving {
@@ -138,7 +145,46 @@ impl MassConserving {
             b: vec![0.0; n],
             c: vec![0.0; n],
             d: vec![0.0; n],
+            cp: vec![0.0; n],
+            dp: vec![0.0; n],
+            z: vec![0.0; n],
+            pc: vec![0.0; n],
         }
+    }
+
+    /// Solves rows 1 … n − 2 of the tridiagonal system a/b/c with
+    /// right-hand side d (the edge nodes are in d) into z (Thomas); false
+    /// at a zero or non-finite pivot.
+    fn solve_rows(&mut self) -> bool {
+        let n = self.z.len();
+        for i in 1..n - 1 {
+            let m = self.b[i]
+                - if i > 1 {
+                    self.a[i] * self.cp[i - 1]
+                } else {
+                    0.0
+                };
+            if !(m.abs() > 0.0 && m.is_finite()) {
+                return false;
+            }
+            self.cp[i] = self.c[i] / m;
+            self.dp[i] = (self.d[i]
+                - if i > 1 {
+                    self.a[i] * self.dp[i - 1]
+                } else {
+                    0.0
+                })
+                / m;
+        }
+        for i in (1..n - 1).rev() {
+            self.z[i] = self.dp[i]
+                - if i < n - 2 {
+                    self.cp[i] * self.z[i + 1]
+                } else {
+                    0.0
+                };
+        }
+        true
     }
 
     /// Forgets the last partition (every node full), keeping the committed
@@ -181,29 +227,20 @@ impl ReynoldsSolver {
     ) -> Result<FilmSummary, FilmError> {
         let n = self.n;
         let h = prob.h_m;
-        for (node, &v) in h.iter().enumerate().take(n) {
-            if !(v > 0.0 && v.is_finite()) {
-                return Err(FilmError::NonPositiveFilm { node, h_m: v });
-            }
-        }
-        // The cavities hold gas at no less than the lower edge's pressure
-        // (see the module doc).
+        self.check_film(h)?;
+        // The cavities hold gas at the lower edge's pressure (see the
+        // module doc).
         let p_c = prob.p_top_pa.min(prob.p_bot_pa);
         let scale = prob.p_top_pa.abs().max(prob.p_bot_pa.abs()).max(1.0);
-        if !self.have_pressure {
-            for i in 0..n {
-                let t = i as f64 / (n - 1) as f64;
-                self.p[i] = prob.p_top_pa + t * (prob.p_bot_pa - prob.p_top_pa);
-            }
-        }
-        // Inlet edge film fraction (starvation).
-        let u = prob.sliding_m_s;
-        let inlet = if u >= 0.0 { 0 } else { n - 1 };
-        mc.inlet_is_top = u >= 0.0;
-        mc.inlet_fraction = match mc.supply_m {
-            Some(s) => (2.0 * s / h[inlet]).clamp(0.0, 1.0),
+        self.start_pressure(prob);
+        // The edges' film fractions (starvation), the inlet's among them.
+        let edge_fraction = |j: usize| match mc.supply_m {
+            Some(s) => (2.0 * s / h[j]).clamp(0.0, 1.0),
             None => 1.0,
         };
+        mc.edge_fraction = [edge_fraction(0), edge_fraction(n - 1)];
+        mc.inlet_is_top = prob.sliding_m_s >= 0.0;
+        mc.inlet_fraction = mc.edge_fraction[if mc.inlet_is_top { 0 } else { 1 }];
         let mut steps = 0;
         let mut change = 0.0;
         let mut iterations = 0;
@@ -216,12 +253,12 @@ impl ReynoldsSolver {
             iterations = it + 1;
             self.update_rheology(prob);
             self.assemble(prob, h, false);
-            let p_before = self.p.clone();
+            self.p_old.copy_from_slice(&self.p);
             steps += self.mixed_active_set(prob, mc, p_c)?;
             change = self
                 .p
                 .iter()
-                .zip(&p_before)
+                .zip(&self.p_old)
                 .map(|(a, b)| (a - b).abs())
                 .fold(0.0, f64::max)
                 / scale.max(self.p.iter().copied().fold(0.0, f64::max));
@@ -235,7 +272,7 @@ impl ReynoldsSolver {
             if omega < 1.0 {
                 for i in 1..n - 1 {
                     if !mc.cav[i] {
-                        self.p[i] = p_before[i] + omega * (self.p[i] - p_before[i]);
+                        self.p[i] = self.p_old[i] + omega * (self.p[i] - self.p_old[i]);
                     }
                 }
             }
@@ -285,8 +322,8 @@ impl ReynoldsSolver {
 
     /// θ at node j: the inlet fraction at the inlet edge, 1 at the other
     /// edge, the unknown or 1 inside.
-    fn theta_at(mc: &MassConserving, j: usize, n: usize, u: f64) -> f64 {
-        let inlet = if u >= 0.0 { 0 } else { n - 1 };
+    fn theta_at(mc: &MassConserving, j: usize, n: usize) -> f64 {
+        let inlet = if mc.inlet_is_top { 0 } else { n - 1 };
         if j == inlet {
             mc.inlet_fraction
         } else if j == 0 || j == n - 1 {
@@ -313,14 +350,9 @@ impl ReynoldsSolver {
         // filled zone, the cavity behind the film) is open to the gas at
         // that edge and takes its pressure; a cavity enclosed by full film
         // is at p_c.
-        let mut pc = vec![p_c; n];
+        let mut pc = std::mem::take(&mut mc.pc);
         // Start from the last partition (warm), the edges always full.
-        let edge_fraction = |j: usize| match mc.supply_m {
-            Some(s) => (2.0 * s / h[j]).clamp(0.0, 1.0),
-            None => 1.0,
-        };
-        let (frac_top, frac_bot) = (edge_fraction(0), edge_fraction(n - 1));
-        mc.edge_fraction = [frac_top, frac_bot];
+        let [frac_top, frac_bot] = mc.edge_fraction;
         let weights = |p: &[f64]| {
             [
                 if p[0] > p[1] { frac_top } else { 1.0 },
@@ -408,8 +440,7 @@ impl ReynoldsSolver {
                     let boundary = j == 0 || j == n - 1;
                     let coef = if boundary {
                         // Known p and θ.
-                        rhs -= p_coef[slot] * self.p[j]
-                            + t_coef[slot] * Self::theta_at(mc, j, n, prob.sliding_m_s);
+                        rhs -= p_coef[slot] * self.p[j] + t_coef[slot] * Self::theta_at(mc, j, n);
                         0.0
                     } else if mc.cav[j] {
                         rhs -= p_coef[slot] * pc[j];
@@ -429,37 +460,26 @@ impl ReynoldsSolver {
                 mc.c[i] = up;
                 mc.d[i] = rhs;
             }
-            // Thomas on rows 1 … n − 2 (z_0 = z_{n−1} = 0: boundaries are
-            // in the right-hand side).
-            let mut z = vec![0.0; n];
-            let mut cp = vec![0.0; n];
-            let mut dp = vec![0.0; n];
-            for i in 1..n - 1 {
-                let m = mc.b[i] - if i > 1 { mc.a[i] * cp[i - 1] } else { 0.0 };
-                if !(m.abs() > 0.0 && m.is_finite()) {
-                    return Err(FilmError::NonFinite);
-                }
-                cp[i] = mc.c[i] / m;
-                dp[i] = (mc.d[i] - if i > 1 { mc.a[i] * dp[i - 1] } else { 0.0 }) / m;
-            }
-            for i in (1..n - 1).rev() {
-                z[i] = dp[i] - if i < n - 2 { cp[i] * z[i + 1] } else { 0.0 };
+            if !mc.solve_rows() {
+                mc.pc = pc;
+                return Err(FilmError::NonFinite);
             }
             // Nodes that break their side of the complementarity, with how
             // far (θ − 1, or (p_c − p) over the pressure scale).
             let mut flips: Vec<(usize, f64)> = Vec::new();
             for i in 1..n - 1 {
+                let z = mc.z[i];
                 if mc.cav[i] {
                     self.p[i] = pc[i];
-                    mc.theta[i] = z[i].max(0.0);
-                    if z[i] > 1.0 + FILL_TOL {
-                        flips.push((i, z[i] - 1.0));
+                    mc.theta[i] = z.max(0.0);
+                    if z > 1.0 + FILL_TOL {
+                        flips.push((i, z - 1.0));
                     }
                 } else {
-                    self.p[i] = z[i];
+                    self.p[i] = z;
                     mc.theta[i] = 1.0;
-                    if z[i] < pc[i] {
-                        flips.push((i, (pc[i] - z[i]) / pc[i].abs().max(1.0)));
+                    if z < pc[i] {
+                        flips.push((i, (pc[i] - z) / pc[i].abs().max(1.0)));
                     }
                 }
             }
@@ -486,11 +506,13 @@ impl ReynoldsSolver {
                 mc.cav[i] = !mc.cav[i];
             }
             if !changed {
-                mc.theta[0] = Self::theta_at(mc, 0, n, prob.sliding_m_s);
-                mc.theta[n - 1] = Self::theta_at(mc, n - 1, n, prob.sliding_m_s);
+                mc.theta[0] = Self::theta_at(mc, 0, n);
+                mc.theta[n - 1] = Self::theta_at(mc, n - 1, n);
+                mc.pc = pc;
                 return Ok(step);
             }
         }
+        mc.pc = pc;
         Err(FilmError::ActiveSetNotConverged {
             iterations: MAX_PARTITION_STEPS,
         })
@@ -513,7 +535,7 @@ impl ReynoldsSolver {
             };
             let g = if Self::gas_face(mc, i, n) { 0.0 } else { 1.0 };
             -g * w * self.k_half[i] * (self.p[i + 1] - self.p[i])
-                + u2 * self.rhoh_half[i] * Self::theta_at(mc, up, n, prob.sliding_m_s)
+                + u2 * self.rhoh_half[i] * Self::theta_at(mc, up, n)
         };
         let (top, bottom) = (flux(0), flux(n - 2));
         mc.flow_top_kg_m_s = top;
@@ -535,15 +557,15 @@ impl ReynoldsSolver {
 
     /// dw_h/dδ for a uniform shift δ of the film at the converged partition
     /// and rheology (the pressure's own change only: the rheology is held).
-    fn mass_conserving_sensitivity(&self, prob: &FilmProblem<'_>, mc: &MassConserving) -> f64 {
+    fn mass_conserving_sensitivity(&self, prob: &FilmProblem<'_>, mc: &mut MassConserving) -> f64 {
         let n = self.n;
         let h = prob.h_m;
         let u2 = 0.5 * prob.sliding_m_s;
         let upwind_left = prob.sliding_m_s >= 0.0;
         let dt = mc.dt_s;
-        // −∂R_i/∂δ at fixed unknowns, into d; the matrix is mc.a/b/c of the
-        // last (converged) partition.
-        let mut d = vec![0.0; n];
+        // −∂R_i/∂δ at fixed unknowns, into mc.d (the partition's own
+        // right-hand side is no longer needed); the matrix is mc.a/b/c of
+        // the last (converged) partition.
         let inlet = if upwind_left { 0 } else { n - 1 };
         let dtheta_in = if mc.inlet_fraction < 1.0 {
             -mc.inlet_fraction / h[inlet]
@@ -554,7 +576,7 @@ impl ReynoldsSolver {
             let hm = 0.5 * (h[i - 1] + h[i]);
             let hp = 0.5 * (h[i] + h[i + 1]);
             let pj = |j: usize| self.p[j];
-            let th = |j: usize| Self::theta_at(mc, j, n, prob.sliding_m_s);
+            let th = |j: usize| Self::theta_at(mc, j, n);
             let rho_m = self.rhoh_half[i - 1] / hm;
             let rho_p = self.rhoh_half[i] / hp;
             let (up_p, up_m) = if upwind_left { (i, i - 1) } else { (i + 1, i) };
@@ -581,22 +603,13 @@ impl ReynoldsSolver {
             } else {
                 vol * prob.dsqueeze_dshift_1_s
             };
-            d[i] = -dr;
+            mc.d[i] = -dr;
         }
-        let mut z = vec![0.0; n];
-        let mut cp = vec![0.0; n];
-        let mut dp = vec![0.0; n];
-        for i in 1..n - 1 {
-            let m = mc.b[i] - if i > 1 { mc.a[i] * cp[i - 1] } else { 0.0 };
-            cp[i] = mc.c[i] / m;
-            dp[i] = (d[i] - if i > 1 { mc.a[i] * dp[i - 1] } else { 0.0 }) / m;
-        }
-        for i in (1..n - 1).rev() {
-            z[i] = dp[i] - if i < n - 2 { cp[i] * z[i + 1] } else { 0.0 };
-        }
+        // The same matrix solved at the partition's end: its pivots passed.
+        mc.solve_rows();
         (1..n - 1)
             .filter(|&i| !mc.cav[i])
-            .map(|i| self.wgt[i] * z[i])
+            .map(|i| self.wgt[i] * mc.z[i])
             .sum()
     }
 }
