@@ -69,10 +69,16 @@ fn swift_stieber_has_no_oil_values_and_refuses_a_supply() {
 }
 
 /// Oil transport (docs/model.md §12.5): the ring reads the liner's film
-/// ahead and leaves its own behind; both ring models run the motored
-/// preset with it, the cycle's oil balance closes, and the liner keeps a
-/// film between nothing and the oil control ring's (1 µm by default: the
-/// only source of oil once the start-up film is redistributed).
+/// ahead and leaves its own behind, and the oil control ring (1 µm, 7 mm
+/// below by default) leads it on the downstroke. Both ring models run the
+/// motored preset until the liner film is periodic too, the cycle's oil
+/// balance closes, and the supply is what the model says it is: the oil
+/// control ring's film mid-downstroke (exactly), the top ring's own
+/// deposit mid-upstroke (less: the inlet takes U h_oil and the leading
+/// edge sheds the rest), and least at the top of the stroke, which only
+/// the top ring reaches (its film there thins pass after pass, apart from
+/// what it dumps at the reversal: the starvation near TDC that a flooded
+/// inlet hides).
 #[test]
 fn motored_preset_with_oil_transport_in_both_ring_models() {
     for model in ["rigid", "flexible"] {
@@ -80,11 +86,12 @@ fn motored_preset_with_oil_transport_in_both_ring_models() {
             format!("model.kind=\"{model}\""),
             "lubricant.cavitation_model=\"mass_conserving\"".to_string(),
             "lubricant.oil_transport=true".to_string(),
-            "numerics.max_cycles=4".to_string(),
+            "numerics.max_cycles=40".to_string(),
         ];
         let p = to_params(&load_preset(PRESET, &sets).expect("preset")).expect("valid");
         let r = solve(p).expect("runs to the end");
         let s = &r.summary;
+        assert!(s.periodic, "{model}: the liner film settles");
         assert!(
             s.oil_mass_balance_error < 1e-6,
             "{model}: {}",
@@ -97,5 +104,31 @@ fn motored_preset_with_oil_transport_in_both_ring_models() {
         );
         assert!(r.frames.iter().all(|f| f.oil_supply_m.is_finite()));
         assert!(s.starved_fraction > 0.0);
+        let supply_at = |deg: f64| {
+            r.frames
+                .iter()
+                .min_by(|a, b| {
+                    (a.crank_deg - deg)
+                        .abs()
+                        .total_cmp(&(b.crank_deg - deg).abs())
+                })
+                .map(|f| f.oil_supply_m)
+                .expect("frames")
+        };
+        assert_eq!(supply_at(90.0), 1e-6, "{model}: mid-downstroke");
+        let up = supply_at(-90.0);
+        assert!(up < 1e-6 && up > 0.5e-6, "{model}: mid-upstroke {up}");
+        let driest = r
+            .frames
+            .iter()
+            .filter(|f| f.oil_supply_m.is_finite())
+            .min_by(|a, b| a.oil_supply_m.total_cmp(&b.oil_supply_m))
+            .expect("frames");
+        assert!(
+            driest.oil_supply_m < 0.6 * up && driest.piston_displacement_m < 7e-3,
+            "{model}: driest supply {} at s = {} m",
+            driest.oil_supply_m,
+            driest.piston_displacement_m
+        );
     }
 }

@@ -127,6 +127,17 @@ impl RingParams {
     }
 }
 
+/// Oil transport along the liner (docs/model.md §12.5).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OilTransport {
+    /// Film the liner starts with (m).
+    pub initial_m: f64,
+    /// Film the oil control ring leaves wherever it passes (m).
+    pub control_m: f64,
+    /// Distance of the oil control ring below the top ring (m).
+    pub control_offset_m: f64,
+}
+
 /// Cavitation treatment of the film.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum CavitationModel {
@@ -180,9 +191,8 @@ pub struct Params {
     /// Oil film on the liner ahead of the ring (m), mass-conserving film;
     /// None: a fully flooded inlet.
     pub oil_supply_m: Option<f64>,
-    /// Oil transport along the liner: (the film the liner starts with, the
-    /// oil control ring's film below BDC) (m); None: no transport.
-    pub oil_transport: Option<(f64, f64)>,
+    /// Oil transport along the liner; None: no transport.
+    pub oil_transport: Option<OilTransport>,
     /// Liner temperature along the stroke.
     pub liner_temperature: LinerTemperature,
     /// Composite RMS roughness σ (m).

@@ -269,7 +269,7 @@ impl CycleStepper {
             last_complete: None,
             liner_oil: params
                 .oil_transport
-                .map(|(initial, control)| LinerOil::new(params.engine.stroke_m, initial, control)),
+                .map(|t| LinerOil::new(params.engine.stroke_m, &t)),
             last_z_m: f64::NAN,
             params,
         })

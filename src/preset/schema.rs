@@ -204,9 +204,12 @@ pub struct LubricantSection {
     /// Oil transport along the liner (mass-conserving film): the ring reads
     /// the liner's film ahead and leaves its own behind.
     pub oil_transport: bool,
-    /// Film the oil control ring leaves on the liner below BDC (µm), with
-    /// oil transport.
+    /// Film the oil control ring leaves on the liner wherever it passes
+    /// (µm), with oil transport.
     pub oil_control_supply_um: f64,
+    /// Distance of the oil control ring below the top ring (mm), with oil
+    /// transport.
+    pub oil_control_offset_mm: f64,
 }
 
 impl Default for LubricantSection {
@@ -224,6 +227,7 @@ impl Default for LubricantSection {
             oil_supply_um: None,
             oil_transport: false,
             oil_control_supply_um: 1.0,
+            oil_control_offset_mm: 7.0,
         }
     }
 }

@@ -10,7 +10,7 @@ use super::error::PresetError;
 use super::keys;
 use super::load::LoadedPreset;
 use crate::model::params::{
-    CavitationModel, EngineParams, ModelKind, NumericsParams, Params, RingParams,
+    CavitationModel, EngineParams, ModelKind, NumericsParams, OilTransport, Params, RingParams,
 };
 use crate::physics::asperity::GtFunctions;
 use crate::physics::conjunction::BoundaryFriction;
@@ -348,6 +348,10 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
         &keys::LUBRICANT_OIL_CONTROL_SUPPLY_UM,
         l.oil_control_supply_um,
     )? * 1e-6;
+    let control_offset_m = c.real(
+        &keys::LUBRICANT_OIL_CONTROL_OFFSET_MM,
+        l.oil_control_offset_mm,
+    )? * 1e-3;
     let oil_transport = if l.oil_transport {
         if cavitation != CavitationModel::MassConserving {
             return Err(c.fail(
@@ -356,7 +360,11 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
                 "only with lubricant.cavitation_model = \"mass_conserving\"",
             ));
         }
-        Some((oil_supply_m.unwrap_or(control_m), control_m))
+        Some(OilTransport {
+            initial_m: oil_supply_m.unwrap_or(control_m),
+            control_m,
+            control_offset_m,
+        })
     } else {
         None
     };

@@ -172,7 +172,7 @@ pub const LUBRICANT_OIL_CONTROL_SUPPLY_UM: Key = Key {
     section: "lubricant",
     name: "oil_control_supply_um",
     label: "Oil control ring film",
-    tooltip: "With oil transport: the film the oil control ring leaves on the liner below the top ring's BDC (assumed).",
+    tooltip: "With oil transport: the film the oil control ring leaves on the liner wherever it passes (assumed).",
     unit: "µm",
     kind: Kind::Real {
         lo: 0.0,
@@ -315,6 +315,22 @@ pub const SURFACE_ELASTIC_DEFLECTION: Key = Key {
     tooltip: "Local elastic deflection of ring face and liner across the face (EHL); off: rigid surfaces.",
     unit: "",
     kind: Kind::Flag,
+    rule: None,
+    optional: None,
+};
+
+/// `lubricant.oil_control_offset_mm`.
+pub const LUBRICANT_OIL_CONTROL_OFFSET_MM: Key = Key {
+    section: "lubricant",
+    name: "oil_control_offset_mm",
+    label: "Oil control ring offset",
+    tooltip: "With oil transport: how far the oil control ring sits below the top ring. It leads on the downstroke and lays its film ahead of the top ring, except over the top ring's first offset of travel below TDC, which only the top ring reaches.",
+    unit: "mm",
+    kind: Kind::Real {
+        lo: 0.0,
+        hi: 100.0,
+        open_lo: true,
+    },
     rule: None,
     optional: None,
 };
