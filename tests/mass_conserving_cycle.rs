@@ -11,10 +11,15 @@ use ringlab::preset::{load_preset, to_params};
 const PRESET: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/presets/crf450r_motored.toml");
 
 fn run(model: &str, supply: Option<f64>) -> ringlab::model::Summary {
+    run_with(model, supply, &[])
+}
+
+fn run_with(model: &str, supply: Option<f64>, extra: &[&str]) -> ringlab::model::Summary {
     let mut sets = vec![
         format!("model.kind=\"{model}\""),
         "lubricant.cavitation_model=\"mass_conserving\"".to_string(),
     ];
+    sets.extend(extra.iter().map(|s| s.to_string()));
     if let Some(s) = supply {
         sets.push(format!("lubricant.oil_supply_um={s}"));
     }
@@ -130,5 +135,33 @@ fn motored_preset_with_oil_transport_in_both_ring_models() {
             driest.oil_supply_m,
             driest.piston_displacement_m
         );
+    }
+}
+
+/// The mass-conserving film on elastic surfaces (`surface.elastic_deflection
+/// = true`, docs/model.md §12.3 and §12.5) in whole cycles: the motored
+/// preset runs flooded and starved with both ring models, the oil balance
+/// closes (1e−6, as above), the surfaces deform (the smallest film differs
+/// from the rigid ring's: the contact flattens), and starving still thins
+/// the film and raises the friction.
+#[test]
+fn motored_preset_on_elastic_surfaces_in_both_ring_models() {
+    let elastic = ["surface.elastic_deflection=true"];
+    for model in ["rigid", "flexible"] {
+        let rigid = run(model, None);
+        let flooded = run_with(model, None, &elastic);
+        let starved = run_with(model, Some(0.3), &elastic);
+        for s in [&flooded, &starved] {
+            assert!(s.oil_mass_balance_error < 1e-6, "{model}: {}", s.oil_mass_balance_error);
+        }
+        assert!(
+            (flooded.min_h_um - rigid.min_h_um).abs() > 1e-3 * rigid.min_h_um,
+            "{model}: elastic {} against rigid {} µm",
+            flooded.min_h_um,
+            rigid.min_h_um
+        );
+        assert!(starved.min_h_um < flooded.min_h_um, "{model}: starved film");
+        assert!(starved.mean_power_friction_W > flooded.mean_power_friction_W);
+        assert!(starved.starved_fraction > 0.0 && flooded.starved_fraction == 0.0);
     }
 }

@@ -66,6 +66,7 @@
 mod elastic;
 mod iteration;
 pub mod mass_conserving;
+mod mass_conserving_elastic;
 
 pub use mass_conserving::MassConserving;
 
@@ -386,8 +387,8 @@ impl ReynoldsSolver {
     /// Mass-conserving cavitation (Elrod–Adams, [`mass_conserving`]) with
     /// the oil supply `supply_m` on the liner ahead of the ring (None:
     /// flooded), starting from a full film; `on = false`: Swift–Stieber.
-    /// Rigid surfaces only: the elastic coupling is not used while it is
-    /// on.
+    /// With elastic surfaces ([`ReynoldsSolver::set_elastic`]) the film
+    /// deforms (`mass_conserving_elastic`).
     pub fn set_mass_conserving(&mut self, on: bool, supply_m: Option<f64>) {
         self.mass_conserving = on.then(|| Box::new(MassConserving::new(self.n, supply_m)));
     }
@@ -471,14 +472,14 @@ impl ReynoldsSolver {
             self.p[0] = prob.p_top_pa;
             self.p[self.n - 1] = prob.p_bot_pa;
             let warm = self.have_pressure;
-            let mut r = self.solve_mass_conserving(prob, &mut mc);
+            let mut r = self.solve_mass_conserving_any(prob, &mut mc);
             if r.is_err() {
                 // Forget the warm start (a failed solve leaves no usable
                 // pressure) and, if it was warm, try once from cold.
                 self.have_pressure = false;
                 mc.reset_partition();
                 if warm {
-                    r = self.solve_mass_conserving(prob, &mut mc);
+                    r = self.solve_mass_conserving_any(prob, &mut mc);
                     if r.is_err() {
                         self.have_pressure = false;
                         mc.reset_partition();
@@ -506,6 +507,20 @@ impl ReynoldsSolver {
                 self.solve_from_current(&cold)
             }
             Err(e) => Err(e),
+        }
+    }
+
+    /// The mass-conserving film on rigid or, with the elastic coupling,
+    /// elastic surfaces.
+    fn solve_mass_conserving_any(
+        &mut self,
+        prob: &FilmProblem<'_>,
+        mc: &mut MassConserving,
+    ) -> Result<FilmSummary, FilmError> {
+        if self.elastic.is_some() {
+            self.solve_mass_conserving_elastic(prob, mc)
+        } else {
+            self.solve_mass_conserving(prob, mc)
         }
     }
 

@@ -368,13 +368,6 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
     } else {
         None
     };
-    if cavitation == CavitationModel::MassConserving && f.surface.elastic_deflection {
-        return Err(c.fail(
-            &keys::LUBRICANT_CAVITATION_MODEL.path(),
-            "\"mass_conserving\"",
-            "\"swift_stieber\" while surface.elastic_deflection = true (the mass-conserving film has rigid surfaces so far)",
-        ));
-    }
     let lubricant = Lubricant {
         viscosity_pa_s: eta0,
         density_kg_m3: rho0,

@@ -69,6 +69,11 @@ const MAX_RHEOLOGY_ITERATIONS: usize = 200;
 /// The rheology has converged when the pressure moves by less than this
 /// fraction of the pressure scale.
 const RHEOLOGY_TOL: f64 = 1e-9;
+/// Looser acceptance once half the iterations are spent: the slowly
+/// contracting, under-relaxed steps of a film at GPa pressures (an
+/// elastic contact), whose remaining change (1e−6 of the peak pressure)
+/// is far below any load tolerance.
+const RHEOLOGY_TOL_LATE: f64 = 1e-6;
 /// Partition updates that move every violating node at once; after these,
 /// one node per update.
 const SINGLE_FLIP_AFTER: usize = 20;
@@ -122,6 +127,8 @@ pub struct MassConserving {
     z: Vec<f64>,
     /// Each node's cavity pressure in the current partition (Pa).
     pc: Vec<f64>,
+    /// The deformed film of the elastic fixed point (m; work array).
+    pub(super) film_m: Vec<f64>,
 }
 
 impl MassConserving {
@@ -149,6 +156,7 @@ impl MassConserving {
             dp: vec![0.0; n],
             z: vec![0.0; n],
             pc: vec![0.0; n],
+            film_m: Vec::new(),
         }
     }
 
@@ -262,7 +270,12 @@ impl ReynoldsSolver {
                 .map(|(a, b)| (a - b).abs())
                 .fold(0.0, f64::max)
                 / scale.max(self.p.iter().copied().fold(0.0, f64::max));
-            if !prob.piezo || change < RHEOLOGY_TOL {
+            let tol = if it >= MAX_RHEOLOGY_ITERATIONS / 2 {
+                RHEOLOGY_TOL_LATE
+            } else {
+                RHEOLOGY_TOL
+            };
+            if !prob.piezo || change < tol {
                 break;
             }
             if change > last_change {
@@ -277,7 +290,7 @@ impl ReynoldsSolver {
                 }
             }
         }
-        if prob.piezo && change >= RHEOLOGY_TOL {
+        if prob.piezo && change >= RHEOLOGY_TOL_LATE {
             return Err(FilmError::RheologyNotConverged { iterations, change });
         }
         if self.p.iter().any(|v| !v.is_finite()) {

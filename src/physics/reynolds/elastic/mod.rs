@@ -160,7 +160,7 @@ pub(super) const SKIP_RELATIVE_DEFLECTION: f64 = 1e-3;
 pub(super) const LAGGED_RELATIVE_DEFLECTION: f64 = 5e-2;
 /// Relative deflection from which the coupled system is solved by dense
 /// Newton (the Picard iteration contracts by ≳ 0.3 per step there).
-const DENSE_RELATIVE_DEFLECTION: f64 = 0.15;
+pub(super) const DENSE_RELATIVE_DEFLECTION: f64 = 0.15;
 /// Newton steps of a dense solve at the clearance from the current
 /// pressure before the load continuation takes over.
 const MAX_DIRECT_STEPS: usize = 15;
