@@ -127,6 +127,36 @@ impl RingParams {
     }
 }
 
+/// The oil film on the liner along the stroke (docs/model.md §12.5).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SupplyProfile {
+    /// Distance from the ring's TDC position (m), strictly increasing.
+    pub z_m: Vec<f64>,
+    /// Oil film there (m), ≥ 0.
+    pub h_m: Vec<f64>,
+}
+
+impl SupplyProfile {
+    /// The film at `z_m`, linear between the points and constant beyond
+    /// the ends.
+    pub fn at(&self, z_m: f64) -> f64 {
+        let z = &self.z_m;
+        let n = z.len();
+        if n == 0 {
+            return 0.0;
+        }
+        if z_m <= z[0] {
+            return self.h_m[0];
+        }
+        if z_m >= z[n - 1] {
+            return self.h_m[n - 1];
+        }
+        let j = z.partition_point(|&v| v <= z_m).clamp(1, n - 1);
+        let t = (z_m - z[j - 1]) / (z[j] - z[j - 1]);
+        self.h_m[j - 1] + t * (self.h_m[j] - self.h_m[j - 1])
+    }
+}
+
 /// Oil transport along the liner (docs/model.md §12.5).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct OilTransport {
@@ -191,6 +221,9 @@ pub struct Params {
     /// Oil film on the liner ahead of the ring (m), mass-conserving film;
     /// None: a fully flooded inlet.
     pub oil_supply_m: Option<f64>,
+    /// Oil film on the liner along the stroke, in place of a uniform
+    /// `oil_supply_m`; None: uniform (or flooded).
+    pub oil_supply_profile: Option<SupplyProfile>,
     /// Oil transport along the liner; None: no transport.
     pub oil_transport: Option<OilTransport>,
     /// Liner temperature along the stroke.

@@ -422,13 +422,20 @@ impl CycleStepper {
         frame.p_back_pa = bc.p_back_pa;
         // Oil transport: the ring's supply is the liner's film just ahead
         // (it travels at ds/dt = −U).
-        if let Some(lo) = &self.liner_oil {
-            let ahead = lo.ahead(s, -u);
+        // A profile along the stroke: the film at the ring's position.
+        let supply = match (&self.liner_oil, &self.params.oil_supply_profile) {
+            (Some(lo), _) => Some(lo.ahead(s, -u)),
+            (None, Some(profile)) => Some(profile.at(s)),
+            (None, None) => None,
+        };
+        if let Some(ahead) = supply {
             frame.oil_supply_m = ahead;
             match &mut self.ring {
                 RingState::Flexible(ring) => ring.set_oil_supply(ahead),
                 RingState::Rigid(ring) => ring.set_oil_supply(ahead),
             }
+        } else if let Some(v) = self.params.oil_supply_m {
+            frame.oil_supply_m = v;
         }
         let field = match &mut self.ring {
             RingState::Flexible(ring) => {

@@ -12,6 +12,8 @@ pub struct Table2 {
     pub a: Vec<f64>,
     /// Second column.
     pub b: Vec<f64>,
+    /// The file's line number (from 1) of each data row.
+    pub lines: Vec<usize>,
 }
 
 /// Reads a two-column CSV file.
@@ -35,6 +37,7 @@ pub fn parse_table2(path: &str, text: &str) -> Result<Table2, PresetError> {
     let mut headers: Option<[String; 2]> = None;
     let mut a = Vec::new();
     let mut b = Vec::new();
+    let mut lines = Vec::new();
     for (i, raw) in text.lines().enumerate() {
         let line_no = i + 1;
         let line = raw.split('#').next().unwrap_or("").trim();
@@ -63,6 +66,7 @@ pub fn parse_table2(path: &str, text: &str) -> Result<Table2, PresetError> {
         };
         a.push(parse(cells[0], 1)?);
         b.push(parse(cells[1], 2)?);
+        lines.push(line_no);
     }
     let headers =
         headers.ok_or_else(|| err(1, "empty file: expected a header line and data".into()))?;
@@ -72,5 +76,10 @@ pub fn parse_table2(path: &str, text: &str) -> Result<Table2, PresetError> {
             "need at least 2 data rows".into(),
         ));
     }
-    Ok(Table2 { headers, a, b })
+    Ok(Table2 {
+        headers,
+        a,
+        b,
+        lines,
+    })
 }

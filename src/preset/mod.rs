@@ -3,6 +3,7 @@
 
 mod bore_input;
 mod checker;
+mod oil_supply_input;
 pub mod data_file;
 pub mod error;
 pub mod keys;

@@ -201,6 +201,10 @@ pub struct LubricantSection {
     /// only; absent: a fully flooded inlet.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub oil_supply_um: Option<f64>,
+    /// Oil film on the liner along the stroke (CSV z_mm, h_oil_um), instead
+    /// of `oil_supply_um`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub oil_supply_csv: Option<String>,
     /// Oil transport along the liner (mass-conserving film): the ring reads
     /// the liner's film ahead and leaves its own behind.
     pub oil_transport: bool,
@@ -225,6 +229,7 @@ impl Default for LubricantSection {
             piezo_viscous: true,
             cavitation_model: "swift_stieber".into(),
             oil_supply_um: None,
+            oil_supply_csv: None,
             oil_transport: false,
             oil_control_supply_um: 1.0,
             oil_control_offset_mm: 7.0,

@@ -344,6 +344,39 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
         }
         None => None,
     };
+    let oil_supply_profile = match &l.oil_supply_csv {
+        None => None,
+        Some(rel) => {
+            let path = keys::LUBRICANT_OIL_SUPPLY_CSV.path();
+            if cavitation != CavitationModel::MassConserving {
+                return Err(c.fail(
+                    &path,
+                    rel,
+                    "only with lubricant.cavitation_model = \"mass_conserving\" (a Swift–Stieber film is flooded)",
+                ));
+            }
+            if oil_supply_m.is_some() {
+                return Err(c.fail(
+                    &path,
+                    rel,
+                    "only without lubricant.oil_supply_um (one supply: uniform or a profile)",
+                ));
+            }
+            if l.oil_transport {
+                return Err(c.fail(
+                    &path,
+                    rel,
+                    "only without lubricant.oil_transport = true (the liner's film is then computed: set the oil control ring's film instead)",
+                ));
+            }
+            Some(super::oil_supply_input::oil_supply_profile(
+                lp,
+                reader,
+                rel,
+                f.engine.stroke_mm,
+            )?)
+        }
+    };
     let control_m = c.real(
         &keys::LUBRICANT_OIL_CONTROL_SUPPLY_UM,
         l.oil_control_supply_um,
@@ -532,6 +565,7 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
         cavitation_pressure_pa: p_cav,
         cavitation,
         oil_supply_m,
+        oil_supply_profile,
         oil_transport,
         liner_temperature: LinerTemperature::Linear {
             tdc_k: t_tdc + C_TO_K,

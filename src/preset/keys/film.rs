@@ -155,6 +155,18 @@ pub const LUBRICANT_OIL_SUPPLY_UM: Key = Key {
     optional: Some(Start::Real(0.3)),
 };
 
+/// `lubricant.oil_supply_csv`.
+pub const LUBRICANT_OIL_SUPPLY_CSV: Key = Key {
+    section: "lubricant",
+    name: "oil_supply_csv",
+    label: "Oil supply profile CSV",
+    tooltip: "Optional: the oil film on the liner along the stroke (columns z_mm, h_oil_um; z from the ring's TDC position to BDC, h_oil 0 … 1000 µm), relative to the preset, instead of a uniform oil_supply_um (mass-conserving film, without oil transport).",
+    unit: "",
+    kind: Kind::File,
+    rule: None,
+    optional: Some(Start::Text("oil_supply.csv")),
+};
+
 /// `lubricant.oil_transport`.
 pub const LUBRICANT_OIL_TRANSPORT: Key = Key {
     section: "lubricant",
