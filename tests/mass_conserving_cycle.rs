@@ -152,7 +152,11 @@ fn motored_preset_on_elastic_surfaces_in_both_ring_models() {
         let flooded = run_with(model, None, &elastic);
         let starved = run_with(model, Some(0.3), &elastic);
         for s in [&flooded, &starved] {
-            assert!(s.oil_mass_balance_error < 1e-6, "{model}: {}", s.oil_mass_balance_error);
+            assert!(
+                s.oil_mass_balance_error < 1e-6,
+                "{model}: {}",
+                s.oil_mass_balance_error
+            );
         }
         assert!(
             (flooded.min_h_um - rigid.min_h_um).abs() > 1e-3 * rigid.min_h_um,

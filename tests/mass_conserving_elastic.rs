@@ -140,7 +140,10 @@ fn flooded_steady_elastic_film_is_the_swift_stieber_one() {
         let dw = (a.w_hydro - b.w_hydro).abs() / (a.w_hydro - P_AMB * 1.15e-3).abs();
         assert!(dw <= 1e-6, "state {k}: load {} vs {}", a.w_hydro, b.w_hydro);
         let dd = (a.film.deflection_m - b.film.deflection_m).abs();
-        assert!(dd <= 1e-6 * a.film.deflection_m.max(1e-15), "state {k}: deflection");
+        assert!(
+            dd <= 1e-6 * a.film.deflection_m.max(1e-15),
+            "state {k}: deflection"
+        );
         if b.film.deflection_m > 1e-3 * st.clearance_m {
             deformed += 1;
         }

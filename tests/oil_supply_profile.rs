@@ -107,7 +107,10 @@ fn bad_profiles_are_refused_with_file_and_line() {
             "z_mm,h_oil_um\n0,1\n30,-2\n70,1\n",
             &["supply.csv:3", "[0, 1000] µm"],
         ),
-        ("z_mm,h_oil_um\n0,1\n30,1\n", &["supply.csv:2", "span the stroke"]),
+        (
+            "z_mm,h_oil_um\n0,1\n30,1\n",
+            &["supply.csv:2", "span the stroke"],
+        ),
     ];
     for (csv, fragments) in cases {
         let p = preset_with(tmp.path(), csv);
@@ -126,6 +129,9 @@ fn bad_profiles_are_refused_with_file_and_line() {
         &["lubricant.oil_supply_csv=\"supply.csv\"".to_string()],
     )
     .expect("preset");
-    let ss = to_params(&lp).err().map(|e| e.to_string()).unwrap_or_default();
+    let ss = to_params(&lp)
+        .err()
+        .map(|e| e.to_string())
+        .unwrap_or_default();
     assert!(ss.contains("mass_conserving"), "{ss}");
 }

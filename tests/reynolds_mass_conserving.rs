@@ -187,3 +187,63 @@ fn starved_load_converges_under_refinement() {
     }
     assert!((w[3] - w[2]).abs() / w[3] < 0.02, "loads {w:?}");
 }
+
+/// A state where the partition and the piezo-viscous rheology trade places
+/// (recorded from the flexible ring on the distorted motored preset near
+/// TDC: a zone at the top edge's 25 bar, full or cavitated by a hair as η
+/// moves): without holding the partition the rheology's fixed point never
+/// converged (0.17 of the pressure scale after 200 iterations). The solve
+/// must now converge with the partition held, leave the complementarity
+/// broken by at most the stated slack (θ ≤ 1 + 2e−3; a full node at most
+/// 2e−3 of the pressure scale below its cavity pressure), and close the
+/// oil balance to round-off (1e−10) all the same.
+#[test]
+fn a_partition_that_trades_places_with_the_rheology_is_held() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/mc_held_partition_state.txt"
+    ))
+    .expect("state file");
+    let lines: Vec<&str> = text.lines().filter(|l| !l.starts_with('#')).collect();
+    let vec = |l: &str| -> Vec<f64> {
+        l.trim_matches(|c| c == '[' || c == ']')
+            .split(',')
+            .map(|v| v.trim().parse().expect("number"))
+            .collect()
+    };
+    let (x, h, theta_old) = (vec(lines[0]), vec(lines[1]), vec(lines[2]));
+    let s: Vec<f64> = lines[3]
+        .split_whitespace()
+        .map(|v| v.parse().expect("number"))
+        .collect();
+    let mut solver = ReynoldsSolver::with_nodes(x);
+    solver.set_mass_conserving(true, None);
+    let st = solver.mass_conserving_mut().expect("on");
+    st.theta_old.copy_from_slice(&theta_old);
+    st.dt_s = s[4];
+    let mut prob: FilmProblem<'_> = problem(&h, s[0], s[1], s[2], s[3], 0.0);
+    prob.piezo = true;
+    let sum = solver
+        .solve(&prob)
+        .expect("converges with the partition held");
+    assert!(sum.load_n_per_m.is_finite() && sum.load_n_per_m > 0.0);
+    let st = solver.mass_conserving().expect("on");
+    assert!(st.balance_error() < 1e-10, "balance {}", st.balance_error());
+    let scale = s[2].max(s[3]);
+    for (i, (&th, &cav)) in st.theta.iter().zip(solver.cavitated()).enumerate() {
+        if cav {
+            assert!(th <= 1.0 + 2e-3, "node {i}: θ = {th}");
+        }
+    }
+    let p_c = s[2].min(s[3]);
+    for (i, (&p, &cav)) in solver
+        .pressure_pa()
+        .iter()
+        .zip(solver.cavitated())
+        .enumerate()
+    {
+        if !cav {
+            assert!(p >= p_c - 2e-3 * scale, "node {i}: p = {p}");
+        }
+    }
+}

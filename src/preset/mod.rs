@@ -3,12 +3,12 @@
 
 mod bore_input;
 mod checker;
-mod oil_supply_input;
 pub mod data_file;
 pub mod error;
 pub mod keys;
 pub mod load;
 pub mod locate;
+mod oil_supply_input;
 pub mod schema;
 pub mod validate;
 

@@ -31,7 +31,15 @@
 //! node with p < p_c cavitates, a cavitated node with θ > 1 fills) until it
 //! no longer changes, so rupture and reformation come out of the solution.
 //! The piezo-viscous rheology (η, ρ at the nodes) is a fixed point around
-//! that, converged in every solve.
+//! that, converged in every solve. Should the two trade places (a zone at
+//! an edge's pressure, full or cavitated by a hair as η moves), the
+//! partition is held after 40 rheology iterations and the rheology
+//! converged on it; the solve is accepted if the held partition breaks the
+//! complementarity by at most 2e−3 (θ above 1, or a full node below its
+//! cavity pressure as a fraction of the pressure scale), and otherwise
+//! fails. Once half the rheology iterations are spent, a change of 1e−6 of
+//! the pressure scale is accepted (slowly contracting steps at GPa
+//! pressures).
 //!
 //! # Starvation
 //!
@@ -74,6 +82,14 @@ const RHEOLOGY_TOL: f64 = 1e-9;
 /// elastic contact), whose remaining change (1e−6 of the peak pressure)
 /// is far below any load tolerance.
 const RHEOLOGY_TOL_LATE: f64 = 1e-6;
+/// Rheology iterations after which the partition is held (see
+/// `solve_mass_conserving`).
+const FREEZE_PARTITION_AFTER: usize = 40;
+/// Largest break of the complementarity a held partition may leave: θ at
+/// most this far above 1, a full node at most this fraction of the pressure
+/// scale below its cavity pressure (a partition degenerate to within the
+/// rheology's effect, which at such pressures is a few per cent).
+const PARTITION_SLACK: f64 = 2e-3;
 /// Partition updates that move every violating node at once; after these,
 /// one node per update.
 const SINGLE_FLIP_AFTER: usize = 20;
@@ -257,12 +273,21 @@ impl ReynoldsSolver {
         // capacity), so the iteration contracts instead of diverging.
         let mut omega: f64 = 1.0;
         let mut last_change = f64::INFINITY;
+        let mut frozen = false;
         for it in 0..MAX_RHEOLOGY_ITERATIONS {
             iterations = it + 1;
             self.update_rheology(prob);
             self.assemble(prob, h, false);
             self.p_old.copy_from_slice(&self.p);
-            steps += self.mixed_active_set(prob, mc, p_c)?;
+            // A rheology and a partition that keep trading places (a zone
+            // whose pressure is an edge's, full or cavitated by a hair as
+            // η moves): hold the partition and converge the rheology on it.
+            if !frozen && it >= FREEZE_PARTITION_AFTER {
+                frozen = true;
+                omega = 1.0;
+                last_change = f64::INFINITY;
+            }
+            steps += self.mixed_active_set(prob, mc, p_c, frozen)?;
             change = self
                 .p
                 .iter()
@@ -292,6 +317,9 @@ impl ReynoldsSolver {
         }
         if prob.piezo && change >= RHEOLOGY_TOL_LATE {
             return Err(FilmError::RheologyNotConverged { iterations, change });
+        }
+        if frozen && self.partition_violation(mc, scale) > PARTITION_SLACK {
+            return Err(FilmError::ActiveSetNotConverged { iterations: steps });
         }
         if self.p.iter().any(|v| !v.is_finite()) {
             return Err(FilmError::NonFinite);
@@ -353,6 +381,7 @@ impl ReynoldsSolver {
         prob: &FilmProblem<'_>,
         mc: &mut MassConserving,
         p_c: f64,
+        frozen: bool,
     ) -> Result<usize, FilmError> {
         let n = self.n;
         let h = prob.h_m;
@@ -513,10 +542,12 @@ impl ReynoldsSolver {
                 flips = vec![worst];
             }
             let w = weights(&self.p);
-            let changed = !flips.is_empty() || w != mc.edge_weight;
-            mc.edge_weight = w;
-            for (i, _) in flips {
-                mc.cav[i] = !mc.cav[i];
+            let changed = !frozen && (!flips.is_empty() || w != mc.edge_weight);
+            if !frozen {
+                mc.edge_weight = w;
+                for (i, _) in flips {
+                    mc.cav[i] = !mc.cav[i];
+                }
             }
             if !changed {
                 mc.theta[0] = Self::theta_at(mc, 0, n);
@@ -529,6 +560,21 @@ impl ReynoldsSolver {
         Err(FilmError::ActiveSetNotConverged {
             iterations: MAX_PARTITION_STEPS,
         })
+    }
+
+    /// How far the last solution breaks the complementarity: the largest of
+    /// θ − 1 at a cavitated node and (p_c − p)/scale at a full one.
+    fn partition_violation(&self, mc: &MassConserving, scale: f64) -> f64 {
+        let n = self.n;
+        (1..n - 1)
+            .map(|i| {
+                if mc.cav[i] {
+                    mc.theta[i] - 1.0
+                } else {
+                    (mc.pc[i] - self.p[i]) / scale
+                }
+            })
+            .fold(0.0, f64::max)
     }
 
     /// The oil flows of the solution: in at the top edge, out at the

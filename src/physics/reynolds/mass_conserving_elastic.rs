@@ -105,8 +105,13 @@ impl Anderson {
             }
             self.dx
                 .push(x.iter().zip(&self.x_prev).map(|(a, b)| a - b).collect());
-            self.df
-                .push(self.f.iter().zip(&self.f_prev).map(|(a, b)| a - b).collect());
+            self.df.push(
+                self.f
+                    .iter()
+                    .zip(&self.f_prev)
+                    .map(|(a, b)| a - b)
+                    .collect(),
+            );
         }
         self.last_change = change;
         self.x_prev.copy_from_slice(x);
@@ -266,13 +271,7 @@ impl ReynoldsSolver {
                 return Ok(sum);
             }
             anderson.step(film, &c.h, change);
-            sum = self.solve_mass_conserving(
-                &FilmProblem {
-                    h_m: film,
-                    ..*prob
-                },
-                mc,
-            )?;
+            sum = self.solve_mass_conserving(&FilmProblem { h_m: film, ..*prob }, mc)?;
             iterations += sum.rheology_iterations;
             let (skipped, _) = self.refresh_film(prob)?;
             if skipped {
