@@ -1,0 +1,151 @@
+//! A seeded random campaign of the mass-conserving film (docs/model.md
+//! §12.5) on plausible round-bore engines: the campaign's ranges of
+//! `ringlab::validation::robustness` (speed 1000–9000 rpm, σ 0.15–0.8 µm,
+//! η0 3–20 mPa·s, crown 2–20 µm, liner 90–180 °C at TDC, ξκσ 0.002–0.06,
+//! closed gap 0.15–0.5 mm) on every round-bore preset with all three
+//! models, without the bore distortion (the flexible ring on a distorted
+//! bore does not yet run with this film: docs/model.md §12.5), and for each
+//! case one of: a flooded inlet, a uniform supply of 0.2–2 µm, oil
+//! transport (the oil control ring's film 0.5–2 µm), or a flooded film on
+//! elastic surfaces. Every case must run to the end and close its cycle's
+//! oil balance to 1e−6 (round-off: the node equations telescope).
+//!
+//! **Not yet passing, so not run by `cargo test`:** on the seed 1515, 9 of
+//! the first 15 cases (two cycles each) run to the end. The other six stop
+//! near TDC, where the sliding is slow and the edges' gas pressures differ
+//! most: four where the partition and the piezo-viscous rheology keep
+//! trading places even with the partition held (a zone at an edge's
+//! pressure, full or cavitated by a hair), one where the rigid ring's
+//! force balance meets a load that jumps with the partition, one at a
+//! flexible ring's load capacity. Of the 60 further cases at the presets'
+//! own settings, 27 run to the end: 21 stop at such a film solve within
+//! 4° of TDC, 8 at a station's load capacity, 3 at a force balance whose
+//! load jumps, and one closes its oil balance only to 2.4e−5 (a held
+//! partition whose film fraction is clamped at 0). Run them with `cargo
+//! test --release --test mass_conserving_campaign -- --ignored`.
+
+use rayon::prelude::*;
+use ringlab::model::solve;
+use ringlab::validation::robustness::{case, Case};
+use std::path::Path;
+
+const SEED: u64 = 1515;
+
+/// Case `i`: the robustness campaign's case without its distortion, with
+/// the mass-conserving film and the i-th supply variant.
+fn mc_case(i: usize) -> Case {
+    let mut c = case(SEED, i);
+    c.overrides.retain(|o| !o.starts_with("liner.out_of_round"));
+    c.overrides
+        .push("lubricant.cavitation_model=\"mass_conserving\"".into());
+    // A fraction in [0, 1) from the index (the golden-ratio sequence).
+    let f = (i as f64 * 0.618_033_988_75).fract();
+    let supply = 0.2 + 1.8 * f;
+    match (i + i / 15) % 4 {
+        0 => {}
+        1 => c
+            .overrides
+            .push(format!("lubricant.oil_supply_um={supply:.3}")),
+        2 => {
+            c.overrides.push("lubricant.oil_transport=true".into());
+            c.overrides.push(format!(
+                "lubricant.oil_control_supply_um={:.3}",
+                0.5 + 1.5 * f
+            ));
+        }
+        _ => c.overrides.push("surface.elastic_deflection=true".into()),
+    }
+    c
+}
+
+fn run_cases(cases: &[Case], extra: &[&str]) -> Vec<String> {
+    let dir = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/presets"));
+    cases
+        .par_iter()
+        .filter_map(|c| {
+            let mut c = c.clone();
+            c.overrides.extend(extra.iter().map(|s| s.to_string()));
+            let outcome = c
+                .params(dir)
+                .map_err(|e| e.to_string())
+                .and_then(|p| solve(p).map_err(|e| e.to_string()));
+            match outcome {
+                Ok(r) => {
+                    let s = &r.summary;
+                    eprintln!(
+                        "case {:3} ok  {} cycles  P_f {:.2} W  h_min {:.4} µm  oil balance {:.1e}  ({})",
+                        c.index,
+                        s.cycles,
+                        s.mean_power_friction_W,
+                        s.min_h_um,
+                        s.oil_mass_balance_error,
+                        c.command_line()
+                    );
+                    (s.oil_mass_balance_error >= 1e-6).then(|| {
+                        format!(
+                            "case {}: oil balance {}\n    {}",
+                            c.index,
+                            s.oil_mass_balance_error,
+                            c.command_line()
+                        )
+                    })
+                }
+                Err(e) => Some(format!("case {}: {e}\n    {}", c.index, c.command_line())),
+            }
+        })
+        .collect()
+}
+
+fn report(failures: &[String], total: usize) {
+    assert!(
+        failures.is_empty(),
+        "{} of {total} mass-conserving cases failed:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+}
+
+#[test]
+#[ignore = "9 of these 15 cases pass today (see the module doc)"]
+fn every_preset_and_model_runs_with_the_mass_conserving_film() {
+    let cases: Vec<Case> = (0..15).map(mc_case).collect();
+    let failures = run_cases(&cases, &["numerics.max_cycles=2"]);
+    report(&failures, cases.len());
+}
+
+#[test]
+#[ignore = "60 cases at the presets' own settings (a few minutes); not yet passing (see the module doc)"]
+fn full_mass_conserving_campaign() {
+    let cases: Vec<Case> = (15..75).map(mc_case).collect();
+    let failures = run_cases(&cases, &[]);
+    report(&failures, cases.len());
+}
+
+#[test]
+fn mc_cases_drop_the_distortion_and_vary_the_supply() {
+    let c = mc_case(1);
+    assert!(c
+        .overrides
+        .iter()
+        .all(|o| !o.starts_with("liner.out_of_round")));
+    assert!(c.overrides.iter().any(|o| o.contains("mass_conserving")));
+    let kinds: std::collections::BTreeSet<usize> = (0..15)
+        .map(|i| {
+            let o = mc_case(i).overrides;
+            if o.iter().any(|s| s.starts_with("lubricant.oil_supply_um")) {
+                1
+            } else if o.iter().any(|s| s.starts_with("lubricant.oil_transport")) {
+                2
+            } else if o.iter().any(|s| s.starts_with("surface.elastic")) {
+                3
+            } else {
+                0
+            }
+        })
+        .collect();
+    assert_eq!(
+        kinds.len(),
+        4,
+        "all four supply variants among the first 15"
+    );
+}
