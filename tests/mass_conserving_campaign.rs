@@ -20,8 +20,8 @@
 //! flexible ring's load capacity. Of the 60 further cases at the presets'
 //! own settings, 27 run to the end: 21 stop at such a film solve within
 //! 4° of TDC, 8 at a station's load capacity, 3 at a force balance whose
-//! load jumps, and one closes its oil balance only to 2.4e−5 (a held
-//! partition whose film fraction is clamped at 0). Run them with `cargo
+//! load jumps, and one closes its oil balance only to 2.4e−5 (the
+//! lenient partition rule, which holds an emptied node at θ = 0). Run them with `cargo
 //! test --release --test mass_conserving_campaign -- --ignored`.
 
 use rayon::prelude::*;
