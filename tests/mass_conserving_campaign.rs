@@ -10,19 +10,15 @@
 //! elastic surfaces. Every case must run to the end and close its cycle's
 //! oil balance to 1e−6 (round-off: the node equations telescope).
 //!
-//! **Not yet passing, so not run by `cargo test`:** on the seed 1515, 9 of
-//! the first 15 cases (two cycles each) run to the end. The other six stop
-//! near TDC, where the sliding is slow and the edges' gas pressures differ
-//! most: four where the partition and the piezo-viscous rheology keep
-//! trading places even with the partition held (a zone at an edge's
-//! pressure, full or cavitated by a hair), one where the rigid ring's
-//! force balance meets a load that jumps with the partition, one at a
-//! flexible ring's load capacity. Of the 60 further cases at the presets'
-//! own settings, 27 run to the end: 21 stop at such a film solve within
-//! 4° of TDC, 8 at a station's load capacity, 3 at a force balance whose
-//! load jumps, and one closes its oil balance only to 2.4e−5 (the
-//! lenient partition rule, which holds an emptied node at θ = 0). Run them with `cargo
-//! test --release --test mass_conserving_campaign -- --ignored`.
+//! **Not yet passing, so not run by `cargo test`:** on the seed 1515, 11
+//! of the first 15 cases (two cycles each) and 43 of the next 60 (at the
+//! presets' own settings) run to the end. Of the 21 others, 16 stop at a
+//! film solve within 2° of TDC, where the sliding is slow and the edges'
+//! gas pressures differ most, and the partition and the piezo-viscous
+//! rheology keep trading places even with the partition held; 4 at a
+//! station's load capacity; one at a rigid force balance whose load jumps
+//! with the partition. Run them with `cargo test --release --test
+//! mass_conserving_campaign -- --ignored`.
 
 use rayon::prelude::*;
 use ringlab::model::solve;
@@ -106,7 +102,7 @@ fn report(failures: &[String], total: usize) {
 }
 
 #[test]
-#[ignore = "9 of these 15 cases pass today (see the module doc)"]
+#[ignore = "11 of these 15 cases pass today (see the module doc)"]
 fn every_preset_and_model_runs_with_the_mass_conserving_film() {
     let cases: Vec<Case> = (0..15).map(mc_case).collect();
     let failures = run_cases(&cases, &["numerics.max_cycles=2"]);

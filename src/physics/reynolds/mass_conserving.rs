@@ -53,12 +53,17 @@
 //!
 //! # Cavity pressure
 //!
-//! A cavitated zone that reaches an edge of the face (a starved inlet's
-//! partly filled zone before the meniscus; the cavity behind the film) is
-//! open to the gas at that edge, so its pressure is the edge's; a cavity
-//! enclosed by full film is at p_c, the lower edge's gas pressure
+//! A cavitated zone that reaches a starved edge of the face (a starved
+//! inlet's partly filled zone before the meniscus; the cavity behind the
+//! film where the liner's film there is thin) is open to the gas at that
+//! edge, so its pressure is the edge's; a cavity enclosed by full film, or
+//! reaching a flooded edge (which holds oil, not gas: its oil is drawn in
+//! by the cavity), is at p_c, the lower edge's gas pressure
 //! min(P_top, P_bot): the cavities of a ring film hold the gas around the
-//! ring, not a vacuum. (A cavity below the edges' gas pressure would draw
+//! ring, not a vacuum. (Were a cavity next to a flooded edge at that
+//! edge's pressure, the zone would have two admissible solutions, that
+//! cavity or a full film just below the edge's pressure drawing its oil,
+//! and the piezo-viscous iteration alternated between them.) (A cavity below the edges' gas pressure would draw
 //! oil in from an edge by pressure flow alone, oil a starved ring does not
 //! have; the Swift–Stieber solver's min(p_cav, P_top, P_bot) allows a
 //! lower cavitation pressure, the seed's convention.) Where the edge
@@ -414,6 +419,10 @@ impl ReynoldsSolver {
             // step shows it).
             let strict = step <= STRICT_STEPS;
             for i in 1..n - 1 {
+                // A flooded edge holds oil, not gas: no cavity is open to it.
+                if frac_top >= 1.0 {
+                    break;
+                }
                 if !mc.cav[i] {
                     if strict {
                         pc[i] = prob.p_top_pa;
@@ -423,6 +432,9 @@ impl ReynoldsSolver {
                 pc[i] = prob.p_top_pa;
             }
             for i in (1..n - 1).rev() {
+                if frac_bot >= 1.0 {
+                    break;
+                }
                 if !mc.cav[i] {
                     if strict && pc[i] != p_c {
                         pc[i] = pc[i].max(prob.p_bot_pa);
