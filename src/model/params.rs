@@ -140,20 +140,7 @@ impl SupplyProfile {
     /// The film at `z_m`, linear between the points and constant beyond
     /// the ends.
     pub fn at(&self, z_m: f64) -> f64 {
-        let z = &self.z_m;
-        let n = z.len();
-        if n == 0 {
-            return 0.0;
-        }
-        if z_m <= z[0] {
-            return self.h_m[0];
-        }
-        if z_m >= z[n - 1] {
-            return self.h_m[n - 1];
-        }
-        let j = z.partition_point(|&v| v <= z_m).clamp(1, n - 1);
-        let t = (z_m - z[j - 1]) / (z[j] - z[j - 1]);
-        self.h_m[j - 1] + t * (self.h_m[j] - self.h_m[j - 1])
+        crate::physics::interp::linear_clamped(&self.z_m, &self.h_m, z_m)
     }
 }
 

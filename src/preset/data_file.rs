@@ -12,7 +12,9 @@ pub struct Table2 {
     pub a: Vec<f64>,
     /// Second column.
     pub b: Vec<f64>,
-    /// The file's line number (from 1) of each data row.
+    /// The file's line number (from 1) of the header.
+    pub header_line: usize,
+    /// The file's line number of each data row.
     pub lines: Vec<usize>,
 }
 
@@ -38,6 +40,7 @@ pub fn parse_table2(path: &str, text: &str) -> Result<Table2, PresetError> {
     let mut a = Vec::new();
     let mut b = Vec::new();
     let mut lines = Vec::new();
+    let mut header_line = 1;
     for (i, raw) in text.lines().enumerate() {
         let line_no = i + 1;
         let line = raw.split('#').next().unwrap_or("").trim();
@@ -53,6 +56,7 @@ pub fn parse_table2(path: &str, text: &str) -> Result<Table2, PresetError> {
         }
         if headers.is_none() {
             headers = Some([cells[0].to_string(), cells[1].to_string()]);
+            header_line = line_no;
             continue;
         }
         let parse = |s: &str, col: usize| -> Result<f64, PresetError> {
@@ -80,6 +84,7 @@ pub fn parse_table2(path: &str, text: &str) -> Result<Table2, PresetError> {
         headers,
         a,
         b,
+        header_line,
         lines,
     })
 }

@@ -1,11 +1,11 @@
 //! `lubricant.oil_supply_csv`: the oil film on the liner along the stroke,
 //! validated into a [`SupplyProfile`].
 
-use super::checker::{read_text, FileReader};
-use super::data_file::parse_table2;
+use super::checker::FileReader;
 use super::error::PresetError;
 use super::keys;
 use super::load::LoadedPreset;
+use super::validate::read_data;
 use crate::model::params::SupplyProfile;
 
 /// Largest oil film of a profile (µm), as `lubricant.oil_supply_um`.
@@ -20,25 +20,16 @@ pub(super) fn oil_supply_profile(
     rel: &str,
     stroke_mm: f64,
 ) -> Result<SupplyProfile, PresetError> {
-    let key = keys::LUBRICANT_OIL_SUPPLY_CSV.path();
-    let (shown, text) = read_text(lp, reader, &key, rel)?;
+    let (shown, t) = read_data(lp, reader, &keys::LUBRICANT_OIL_SUPPLY_CSV, rel)?;
     let at = |line: usize, message: String| PresetError::DataFile {
         path: shown.clone(),
         line,
         message,
-        key: Some(key.clone()),
+        key: Some(keys::LUBRICANT_OIL_SUPPLY_CSV.path()),
     };
-    let t = parse_table2(&shown, &text).map_err(|e| match e {
-        PresetError::DataFile { line, message, .. } => at(line, message),
-        other => other,
-    })?;
-    let header_line = text
-        .lines()
-        .position(|l| !l.split('#').next().unwrap_or("").trim().is_empty())
-        .map_or(1, |i| i + 1);
     if t.headers[0] != "z_mm" || t.headers[1] != "h_oil_um" {
         return Err(at(
-            header_line,
+            t.header_line,
             format!(
                 "header must be 'z_mm, h_oil_um', found '{}, {}'",
                 t.headers[0], t.headers[1]

@@ -23,7 +23,7 @@ use crate::physics::ring_tension::elastic_pressure_pa;
 const BAR: f64 = 1e5;
 const C_TO_K: f64 = 273.15;
 
-fn read_data(
+pub(super) fn read_data(
     lp: &LoadedPreset,
     reader: FileReader<'_>,
     key: &keys::Key,

@@ -60,10 +60,11 @@
 //! reaching a flooded edge (which holds oil, not gas: its oil is drawn in
 //! by the cavity), is at p_c, the lower edge's gas pressure
 //! min(P_top, P_bot): the cavities of a ring film hold the gas around the
-//! ring, not a vacuum. (Were a cavity next to a flooded edge at that
+//! ring, not a vacuum. Were a cavity next to a flooded edge at that
 //! edge's pressure, the zone would have two admissible solutions, that
 //! cavity or a full film just below the edge's pressure drawing its oil,
-//! and the piezo-viscous iteration alternated between them.) (A cavity below the edges' gas pressure would draw
+//! and the piezo-viscous iteration alternated between them. (A cavity
+//! below the edges' gas pressure would draw
 //! oil in from an edge by pressure flow alone, oil a starved ring does not
 //! have; the Swift–Stieber solver's min(p_cav, P_top, P_bot) allows a
 //! lower cavitation pressure, the seed's convention.) Where the edge
@@ -393,10 +394,10 @@ impl ReynoldsSolver {
         let u2 = 0.5 * prob.sliding_m_s;
         let upwind_left = prob.sliding_m_s >= 0.0;
         let dt = mc.dt_s;
-        // A cavitated zone that reaches an edge (a starved inlet's partly
-        // filled zone, the cavity behind the film) is open to the gas at
-        // that edge and takes its pressure; a cavity enclosed by full film
-        // is at p_c.
+        // A cavitated zone that reaches a starved edge (a starved inlet's
+        // partly filled zone, the cavity behind the film) is open to the gas
+        // at that edge and takes its pressure; a cavity enclosed by full
+        // film, or reaching a flooded edge (oil, not gas), is at p_c.
         let mut pc = std::mem::take(&mut mc.pc);
         // Start from the last partition (warm), the edges always full.
         let [frac_top, frac_bot] = mc.edge_fraction;
@@ -418,11 +419,9 @@ impl ReynoldsSolver {
             // emptied below θ = 0 is held at 0 (the oil balance of such a
             // step shows it).
             let strict = step <= STRICT_STEPS;
-            for i in 1..n - 1 {
-                // A flooded edge holds oil, not gas: no cavity is open to it.
-                if frac_top >= 1.0 {
-                    break;
-                }
+            // A flooded edge holds oil, not gas: no cavity is open to it.
+            let top_zone = if frac_top < 1.0 { 1..n - 1 } else { 1..1 };
+            for i in top_zone {
                 if !mc.cav[i] {
                     if strict {
                         pc[i] = prob.p_top_pa;
@@ -431,10 +430,8 @@ impl ReynoldsSolver {
                 }
                 pc[i] = prob.p_top_pa;
             }
-            for i in (1..n - 1).rev() {
-                if frac_bot >= 1.0 {
-                    break;
-                }
+            let bottom_zone = if frac_bot < 1.0 { 1..n - 1 } else { 1..1 };
+            for i in bottom_zone.rev() {
                 if !mc.cav[i] {
                     if strict && pc[i] != p_c {
                         pc[i] = pc[i].max(prob.p_bot_pa);
@@ -554,18 +551,16 @@ impl ReynoldsSolver {
                 flips = vec![worst];
             }
             let w = weights(&self.p);
-            let changed = !frozen && (!flips.is_empty() || w != mc.edge_weight);
-            if !frozen {
-                mc.edge_weight = w;
-                for (i, _) in flips {
-                    mc.cav[i] = !mc.cav[i];
-                }
-            }
-            if !changed {
+            // A held partition is solved once, as it stands.
+            if frozen || (flips.is_empty() && w == mc.edge_weight) {
                 mc.theta[0] = Self::theta_at(mc, 0, n);
                 mc.theta[n - 1] = Self::theta_at(mc, n - 1, n);
                 mc.pc = pc;
                 return Ok(step);
+            }
+            mc.edge_weight = w;
+            for (i, _) in flips {
+                mc.cav[i] = !mc.cav[i];
             }
         }
         mc.pc = pc;

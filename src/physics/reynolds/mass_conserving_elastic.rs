@@ -30,9 +30,9 @@
 //! film (dense Newton and load continuation, `elastic`), solved with the
 //! mass-conserving film's cavity pressure: where the film is full the two
 //! agree, so the fixed point starts next to its answer. Past what either
-//! reaches (a fired engine's firing TDC on a rigid ring, where the
-//! rigid-surface piezo-viscous solves inside the iteration have no finite
-//! solution) the solve reports that it did not converge
+//! reaches (where the rigid-surface piezo-viscous solves inside the
+//! iteration have no finite solution) the solve reports that it did not
+//! converge
 //! (`FilmError::RheologyNotConverged`, which a force balance reads as
 //! "this clearance carries more than the film can"). Where the deflection
 //! is negligible (the coupling's own test, r < 1e−3 of the film) the rigid
@@ -43,7 +43,9 @@
 //! stiffness by O(r); a force balance converges on the load, not on the
 //! slope).
 
+use super::elastic::dense_lu::DenseLu;
 use super::{FilmError, FilmProblem, FilmSummary, MassConserving, ReynoldsSolver};
+use crate::physics::elastic_film::dot;
 
 /// Film fixed-point iterations of one solve.
 const MAX_FILM_ITERATIONS: usize = 300;
@@ -73,6 +75,8 @@ struct Anderson {
     f: Vec<f64>,
     dx: Vec<Vec<f64>>,
     df: Vec<Vec<f64>>,
+    /// The factorisation of the least-squares normal equations.
+    lu: DenseLu,
 }
 
 impl Anderson {
@@ -85,6 +89,7 @@ impl Anderson {
             f: vec![0.0; n],
             dx: Vec::new(),
             df: Vec::new(),
+            lu: DenseLu::default(),
         }
     }
 
@@ -116,7 +121,7 @@ impl Anderson {
         self.last_change = change;
         self.x_prev.copy_from_slice(x);
         self.f_prev.copy_from_slice(&self.f);
-        let gamma = least_squares(&self.df, &self.f);
+        let gamma = least_squares(&self.df, &self.f, &mut self.lu);
         for i in 0..x.len() {
             let mut v = x[i] + self.beta * self.f[i];
             for (k, &gk) in gamma.iter().enumerate() {
@@ -129,46 +134,26 @@ impl Anderson {
 }
 
 /// γ minimising |f − Σ_k γ_k df_k| (normal equations, slightly
-/// regularised; empty without history or if singular).
-fn least_squares(df: &[Vec<f64>], f: &[f64]) -> Vec<f64> {
+/// regularised, factorised by `lu`; empty without history or if singular).
+fn least_squares(df: &[Vec<f64>], f: &[f64], lu: &mut DenseLu) -> Vec<f64> {
     let m = df.len();
     if m == 0 {
         return Vec::new();
     }
-    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
-    let mut a = vec![vec![0.0; m + 1]; m];
-    for i in 0..m {
-        for j in 0..m {
-            a[i][j] = dot(&df[i], &df[j]);
+    lu.m = m;
+    lu.a.clear();
+    lu.a.resize(m * m, 0.0);
+    for j in 0..m {
+        for i in 0..m {
+            lu.a[j * m + i] = dot(&df[i], &df[j]);
         }
-        a[i][i] *= 1.0 + 1e-10;
-        a[i][m] = dot(&df[i], f);
+        lu.a[j * m + j] *= 1.0 + 1e-10;
     }
-    // Gaussian elimination with partial pivoting.
-    for col in 0..m {
-        let piv = (col..m)
-            .max_by(|&r, &s| a[r][col].abs().total_cmp(&a[s][col].abs()))
-            .unwrap_or(col);
-        a.swap(col, piv);
-        let d = a[col][col];
-        if !(d.abs() > 0.0 && d.is_finite()) {
-            return Vec::new();
-        }
-        for r in col + 1..m {
-            let factor = a[r][col] / d;
-            for k in col..=m {
-                a[r][k] -= factor * a[col][k];
-            }
-        }
+    if !lu.factor() {
+        return Vec::new();
     }
-    let mut g = vec![0.0; m];
-    for r in (0..m).rev() {
-        let mut v = a[r][m];
-        for k in r + 1..m {
-            v -= a[r][k] * g[k];
-        }
-        g[r] = v / a[r][r];
-    }
+    let mut g: Vec<f64> = df.iter().map(|d| dot(d, f)).collect();
+    lu.solve(&mut g);
     if g.iter().all(|v| v.is_finite()) {
         g
     } else {

@@ -8,16 +8,16 @@ use faer::{MatMut, MatRef, Par};
 
 /// A dense LU factorisation with partial pivoting (faer), column-major.
 #[derive(Debug, Clone, Default)]
-pub(super) struct DenseLu {
-    pub(super) a: Vec<f64>,
+pub(in crate::physics::reynolds) struct DenseLu {
+    pub(in crate::physics::reynolds) a: Vec<f64>,
     pub(super) fwd: Vec<usize>,
     pub(super) inv: Vec<usize>,
-    pub(super) m: usize,
+    pub(in crate::physics::reynolds) m: usize,
 }
 
 impl DenseLu {
     /// Factorises in place; false if a pivot is zero or not finite.
-    pub(super) fn factor(&mut self) -> bool {
+    pub(in crate::physics::reynolds) fn factor(&mut self) -> bool {
         let m = self.m;
         if m == 0 {
             return true;
@@ -42,7 +42,7 @@ impl DenseLu {
     }
 
     /// Solves in place with the last factorisation.
-    pub(super) fn solve(&self, rhs: &mut [f64]) {
+    pub(in crate::physics::reynolds) fn solve(&self, rhs: &mut [f64]) {
         self.solve_many(rhs, 1);
     }
 

@@ -146,7 +146,7 @@ use faer::linalg::matmul::matmul;
 use faer::{Accum, MatMut, MatRef, Par};
 
 mod continuation;
-mod dense_lu;
+pub(super) mod dense_lu;
 mod film;
 mod newton;
 mod sensitivity;
