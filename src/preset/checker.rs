@@ -2,6 +2,7 @@
 //! and the message of a failed check: the file, line (or `--set`), key,
 //! value and allowed range.
 
+use super::data_file::{parse_table2, Table2};
 use super::error::PresetError;
 use super::keys::{Key, Kind};
 use super::load::LoadedPreset;
@@ -115,4 +116,31 @@ pub(crate) fn read_text(
         key: Some(key.to_string()),
     })?;
     Ok((shown, text))
+}
+
+/// Reads the two-column data file `rel` named by `key` (relative to the
+/// preset) and parses it; a parse error carries the key.
+pub(super) fn read_data(
+    lp: &LoadedPreset,
+    reader: FileReader<'_>,
+    key: &Key,
+    rel: &str,
+) -> Result<(String, Table2), PresetError> {
+    let path = key.path();
+    let (shown, text) = read_text(lp, reader, &path, rel)?;
+    let t = parse_table2(&shown, &text).map_err(|e| match e {
+        PresetError::DataFile {
+            path: p,
+            line,
+            message,
+            ..
+        } => PresetError::DataFile {
+            path: p,
+            line,
+            message,
+            key: Some(path.clone()),
+        },
+        other => other,
+    })?;
+    Ok((shown, t))
 }

@@ -1,11 +1,10 @@
 //! `lubricant.oil_supply_csv`: the oil film on the liner along the stroke,
 //! validated into a [`SupplyProfile`].
 
-use super::checker::FileReader;
+use super::checker::{read_data, FileReader};
 use super::error::PresetError;
 use super::keys;
 use super::load::LoadedPreset;
-use super::validate::read_data;
 use crate::model::params::SupplyProfile;
 
 /// Largest oil film of a profile (µm), as `lubricant.oil_supply_um`.

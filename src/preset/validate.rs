@@ -3,9 +3,9 @@
 //! allowed range.
 
 use super::checker::Checker;
-use super::checker::{num, read_text};
+use super::checker::{num, read_data};
 pub use super::checker::{read_fs, FileReader};
-use super::data_file::{parse_table2, Table2};
+use super::data_file::Table2;
 use super::error::PresetError;
 use super::keys;
 use super::load::LoadedPreset;
@@ -22,31 +22,6 @@ use crate::physics::ring_tension::elastic_pressure_pa;
 
 const BAR: f64 = 1e5;
 const C_TO_K: f64 = 273.15;
-
-pub(super) fn read_data(
-    lp: &LoadedPreset,
-    reader: FileReader<'_>,
-    key: &keys::Key,
-    rel: &str,
-) -> Result<(String, Table2), PresetError> {
-    let path = key.path();
-    let (shown, text) = read_text(lp, reader, &path, rel)?;
-    let t = parse_table2(&shown, &text).map_err(|e| match e {
-        PresetError::DataFile {
-            path: p,
-            line,
-            message,
-            ..
-        } => PresetError::DataFile {
-            path: p,
-            line,
-            message,
-            key: Some(path.clone()),
-        },
-        other => other,
-    })?;
-    Ok((shown, t))
-}
 
 fn pressure_scale(shown: &str, header: &str) -> Result<f64, PresetError> {
     Ok(match header {
