@@ -10,14 +10,17 @@
 //! elastic surfaces. Every case must run to the end and close its cycle's
 //! oil balance to 1e−6 (round-off: the node equations telescope).
 //!
-//! **Not yet passing, so not run by `cargo test`:** on the seed 1515, 11
-//! of the first 15 cases (two cycles each) and 43 of the next 60 (at the
-//! presets' own settings) run to the end. Of the 21 others, 16 stop at a
-//! film solve within 2° of TDC, where the sliding is slow and the edges'
-//! gas pressures differ most, and the partition and the piezo-viscous
-//! rheology keep trading places even with the partition held; 4 at a
-//! station's load capacity; one at a rigid force balance whose load jumps
-//! with the partition. Run them with `cargo test --release --test
+//! **Not yet passing, so not run by `cargo test`:** on the seed 1515, 13
+//! of the first 15 cases (two cycles each) and 52 of the next 60 (at the
+//! presets' own settings) run to the end, each with its oil balance closed
+//! to round-off. Of the 10 others, 6 stop at a station's load capacity: a
+//! starved ring within about 35° of TDC, where the film at the clearance
+//! the balance needs has no finite pressure between rigid surfaces (the
+//! Swift–Stieber film has none there either: the rigid-surface limit, not
+//! this film's solver); 4 at a force balance whose load jumps with the
+//! partition. (At stop 21, before the lenient rule for a starved edge's
+//! gas, 16 film solves within 2° of TDC did not settle: 11 of 15 and 43
+//! of 60 ran.) Run them with `cargo test --release --test
 //! mass_conserving_campaign -- --ignored`.
 
 use rayon::prelude::*;
@@ -102,7 +105,7 @@ fn report(failures: &[String], total: usize) {
 }
 
 #[test]
-#[ignore = "11 of these 15 cases pass today (see the module doc)"]
+#[ignore = "13 of these 15 cases pass today (see the module doc)"]
 fn every_preset_and_model_runs_with_the_mass_conserving_film() {
     let cases: Vec<Case> = (0..15).map(mc_case).collect();
     let failures = run_cases(&cases, &["numerics.max_cycles=2"]);

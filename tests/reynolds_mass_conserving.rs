@@ -247,3 +247,65 @@ fn a_partition_that_trades_places_with_the_rheology_is_held() {
         }
     }
 }
+
+/// A state where the top land's gas stands above any pressure the film can
+/// hold (recorded from the flexible ring on the motored preset at 7935 rpm,
+/// 1.336 µm supply, 0.31° after TDC: the gap opening slowly, 25 bar at the
+/// starved top edge, 1 bar at the starved bottom edge, the oil between the
+/// two zones a pad of two nodes). Under the strict rule alone the partition
+/// never settled (1842 updates). Under the lenient rule (docs/model.md
+/// §12.5, *Cavity pressure*) the gas pushes the oil through: the solve must
+/// converge, keep the top zone at the top land's pressure, keep every film
+/// fraction in [0, 1] (the pushed face carries the zone node's θ, so it
+/// cannot be emptied below 0), and close the oil balance to round-off
+/// (1e−10: the same face flux leaves one node and enters the other).
+#[test]
+fn a_starved_edges_gas_pushes_the_oil_through_and_conserves_it() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/mc_gas_push_state.txt"
+    ))
+    .expect("state file");
+    let lines: Vec<&str> = text.lines().filter(|l| !l.starts_with('#')).collect();
+    let vec = |l: &str, sep: char| -> Vec<f64> {
+        l.trim_matches(|c| c == '[' || c == ']')
+            .split(sep)
+            .filter(|v| !v.trim().is_empty())
+            .map(|v| v.trim().parse().expect("number"))
+            .collect()
+    };
+    let (x, h, theta_old) = (vec(lines[0], ','), vec(lines[1], ','), vec(lines[2], ','));
+    let s = vec(lines[3], ' ');
+    let t = vec(lines[4], ' ');
+    let rheology = ringlab::physics::lubricant::Lubricant {
+        viscosity_pa_s: 9.3634e-3,
+        density_kg_m3: 806.0,
+        reference_temp_k: 383.15,
+        pressure_viscosity_1_pa: 2e-8,
+        temperature_viscosity_1_k: 0.04,
+        thermal_expansion_1_k: 6.4e-4,
+    }
+    .at_temperature(273.15 + t[2]);
+    let mut solver = ReynoldsSolver::with_nodes(x);
+    solver.set_mass_conserving(true, Some(t[0]));
+    let st = solver.mass_conserving_mut().expect("on");
+    st.theta_old.copy_from_slice(&theta_old);
+    st.dt_s = t[1];
+    let mut prob: FilmProblem<'_> = problem(&h, s[1], s[0], s[2], s[3], 0.0);
+    prob.rheology = rheology;
+    prob.piezo = true;
+    let sum = solver.solve(&prob).expect("the lenient rule settles");
+    let st = solver.mass_conserving().expect("on");
+    assert!(st.balance_error() < 1e-10, "balance {}", st.balance_error());
+    assert!(st.theta.iter().all(|&th| (0.0..=1.0 + 1e-12).contains(&th)));
+    // The top zone (nodes 1..40, the film thicker than at the pad) holds
+    // the top land's gas; the load is at least that over the zone.
+    for i in 1..40 {
+        assert_eq!(solver.pressure_pa()[i], s[2], "node {i}");
+    }
+    assert!(
+        sum.load_n_per_m > 0.5 * s[2] * 1.15e-3,
+        "load {}",
+        sum.load_n_per_m
+    );
+}

@@ -21,16 +21,21 @@ pub enum SolveError {
     /// the ring load: between rigid surfaces a piezo-viscous film has a
     /// largest load (its pressure has no finite value beyond it) and the
     /// Greenwood–Tripp asperity pressure is bounded at full contact, so a
-    /// ring resting on a high spot of the bore can find no balance.
+    /// ring resting on a high spot of the bore, or a starved ring near a
+    /// reversal, can find no balance. The message offers only the remedies
+    /// the run does not already use (`situation`).
     #[error(
-        "the film cannot carry the ring's load at crank angle {crank_deg:.2}°: at θ = {theta_deg:.0}° from the gap (the tightest point of the bore) the film is {film_um:.3} µm thin and {}; between rigid surfaces a piezo-viscous film has a largest load and the asperities' pressure is bounded at full contact. Let the surfaces deflect (surface.elastic_deflection = true), let the ring conform (--model flexible), or reduce the bore distortion",
-        match unbalanced { Some(r) => format!("{:.1} % of the load is left unbalanced", 100.0 * r), None => "its pressure has no finite value at any thinner film".to_string() }
+        "the film cannot carry the ring's load at crank angle {crank_deg:.2}°: at θ = {theta_deg:.0}° from the gap ({}) the film is {film_um:.3} µm thin and {}; {}",
+        if situation.round_bore { "the station with the thinnest film" } else { "the tightest point of the bore" },
+        match unbalanced { Some(r) => format!("{:.1} % of the load is left unbalanced", 100.0 * r), None => "its pressure has no finite value at any thinner film".to_string() },
+        situation.advice()
     )]
     LoadCapacity {
         crank_deg: f64,
         theta_deg: f64,
         film_um: f64,
         unbalanced: Option<f64>,
+        situation: CapacitySituation,
     },
     /// The gas network failed.
     #[error("gas network failed at crank angle {crank_deg:.2}°: {cause}")]
@@ -41,6 +46,59 @@ pub enum SolveError {
     /// The run was cancelled.
     #[error("cancelled")]
     Cancelled,
+}
+
+/// What a run that ran out of film load capacity already uses, so that
+/// its message suggests only what is left to change.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct CapacitySituation {
+    /// `surface.elastic_deflection` is on.
+    pub elastic_surfaces: bool,
+    /// The ring model is the flexible one (it conforms to the bore).
+    pub flexible_ring: bool,
+    /// The bore is round (no distortion, no thermal growth).
+    pub round_bore: bool,
+    /// The mass-conserving film has a finite oil supply (starved inlet).
+    pub starved: bool,
+}
+
+impl CapacitySituation {
+    /// The cause and the remedies left, as one sentence.
+    pub fn advice(&self) -> String {
+        let cause = if self.elastic_surfaces {
+            "even with the surfaces deflecting, the film solve finds no thickness that carries the load"
+        } else {
+            "between rigid surfaces a piezo-viscous film has a largest load and the asperities' pressure is bounded at full contact"
+        };
+        let mut remedies = Vec::new();
+        if !self.elastic_surfaces {
+            remedies.push("let the surfaces deflect (surface.elastic_deflection = true)");
+        }
+        if !self.flexible_ring {
+            remedies.push("let the ring conform (--model flexible)");
+        }
+        if self.starved {
+            remedies.push("raise the oil supply (lubricant.oil_supply_um, or the oil control ring's lubricant.oil_control_supply_um)");
+        }
+        if !self.round_bore {
+            remedies.push("reduce the bore distortion");
+        }
+        let mut s = cause.to_string();
+        if let Some((last, rest)) = remedies.split_last() {
+            s.push_str(". ");
+            let list = if rest.is_empty() {
+                last.to_string()
+            } else {
+                format!("{}, or {last}", rest.join(", "))
+            };
+            let mut chars = list.chars();
+            if let Some(first) = chars.next() {
+                s.extend(first.to_uppercase());
+                s.push_str(chars.as_str());
+            }
+        }
+        s
+    }
 }
 
 impl SolveError {
@@ -55,5 +113,39 @@ impl SolveError {
                 | Self::LoadCapacity { .. }
                 | Self::Ring(_)
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn load_capacity_advice_offers_only_what_the_run_does_not_use() {
+        let rigid_distorted = CapacitySituation::default().advice();
+        assert!(rigid_distorted.contains("surface.elastic_deflection = true"));
+        assert!(rigid_distorted.contains("--model flexible"));
+        assert!(rigid_distorted.contains("reduce the bore distortion"));
+        assert!(!rigid_distorted.contains("oil_supply_um"));
+        let all_on = CapacitySituation {
+            elastic_surfaces: true,
+            flexible_ring: true,
+            round_bore: true,
+            starved: false,
+        }
+        .advice();
+        assert!(!all_on.contains("elastic_deflection = true"), "{all_on}");
+        assert!(!all_on.contains("--model flexible"), "{all_on}");
+        assert!(!all_on.contains("distortion"), "{all_on}");
+        assert!(all_on.starts_with("even with the surfaces deflecting"));
+        let starved = CapacitySituation {
+            elastic_surfaces: false,
+            flexible_ring: true,
+            round_bore: true,
+            starved: true,
+        }
+        .advice();
+        assert!(starved.contains("lubricant.oil_supply_um"), "{starved}");
+        assert!(starved.contains(", or raise the oil supply"), "{starved}");
     }
 }

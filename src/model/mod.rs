@@ -17,7 +17,7 @@ pub mod step_context;
 pub mod stepper;
 pub mod summary;
 
-pub use error::SolveError;
+pub use error::{CapacitySituation, SolveError};
 pub use frame::{FieldFrame, Frame};
 pub use params::{ModelKind, Params};
 pub use stepper::{solve, CycleResult, CycleStepper, FieldCapture, Progress, StepStatus};

@@ -149,6 +149,12 @@ impl Conjunction {
         }
     }
 
+    /// The oil supply ahead of the ring (m): None for a flooded inlet or a
+    /// Swift–Stieber film.
+    pub fn oil_supply_m(&self) -> Option<f64> {
+        self.solver.mass_conserving().and_then(|mc| mc.supply_m)
+    }
+
     /// The last solve's film fraction becomes the one the next step starts
     /// from (mass-conserving film).
     pub fn commit_step(&mut self) {

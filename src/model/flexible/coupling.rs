@@ -4,6 +4,7 @@
 
 use super::stations::{foundation_stiffness, group_same_states, offset_of, solve_stations};
 use super::*;
+use crate::model::error::CapacitySituation;
 use crate::model::history::Rates;
 use crate::physics::reynolds::FilmError;
 
@@ -544,6 +545,12 @@ impl FlexibleRing {
                 theta_deg: self.theta[j_tight].to_degrees(),
                 film_um: c_tight.max(0.0) * 1e6,
                 unbalanced: last_film_failure.is_none().then_some(last_residuals.0),
+                situation: CapacitySituation {
+                    elastic_surfaces: self.stations.iter().any(|s| s.is_elastic()),
+                    flexible_ring: !self.rigid,
+                    round_bore: self.bore_gap.iter().all(|&g| g == 0.0),
+                    starved: self.stations.iter().any(|s| s.oil_supply_m().is_some()),
+                },
             };
         }
         SolveError::Coupling {

@@ -149,6 +149,19 @@ pub struct MassConserving {
     z: Vec<f64>,
     /// Each node's cavity pressure in the current partition (Pa).
     pc: Vec<f64>,
+    /// Whether this solve holds the first full node beyond a zone open to
+    /// a starved edge to p_c only (the lenient rule), instead of to the
+    /// zone's pressure (the strict rule). Set, for the rest of the solve,
+    /// where the strict rule's partition does not settle: the edge's gas
+    /// above any pressure the film between the zones can hold (a slow ring
+    /// near a reversal, the top land's gas above the film's), so that no
+    /// partition keeps the full nodes at the zone's pressure. The gas then
+    /// pushes the oil through: the zone's last node feeds the full film by
+    /// pressure flow. (Restarted under the strict rule at every rheology
+    /// iteration, the partition swapped between the two rules' solutions,
+    /// and the rheology never settled.) A zone node emptied below θ = 0 is
+    /// held at 0; the step's oil balance shows it.
+    lenient: bool,
     /// The deformed film of the elastic fixed point (m; work array).
     pub(super) film_m: Vec<f64>,
 }
@@ -178,6 +191,7 @@ impl MassConserving {
             dp: vec![0.0; n],
             z: vec![0.0; n],
             pc: vec![0.0; n],
+            lenient: false,
             film_m: Vec::new(),
         }
     }
@@ -227,6 +241,7 @@ impl MassConserving {
     /// The last solve becomes the state the next step starts from.
     pub fn commit(&mut self) {
         self.theta_old.copy_from_slice(&self.theta);
+        self.lenient = false;
     }
 
     /// Relative closure of the last solve's oil balance: (in − out −
@@ -306,7 +321,9 @@ impl ReynoldsSolver {
             } else {
                 RHEOLOGY_TOL
             };
-            if !prob.piezo || change < tol {
+            // The lenient rule's pushed faces lag the full node's pressure:
+            // iterate them to convergence with an isoviscous film too.
+            if (!prob.piezo && !mc.lenient) || change < tol {
                 break;
             }
             if change > last_change {
@@ -321,7 +338,7 @@ impl ReynoldsSolver {
                 }
             }
         }
-        if prob.piezo && change >= RHEOLOGY_TOL_LATE {
+        if (prob.piezo || mc.lenient) && change >= RHEOLOGY_TOL_LATE {
             return Err(FilmError::RheologyNotConverged { iterations, change });
         }
         if frozen && self.partition_violation(mc, scale) > PARTITION_SLACK {
@@ -413,12 +430,13 @@ impl ReynoldsSolver {
             // The zones, and the first full node beyond each: the pressure
             // it would take, were it to empty (it must not fall below the
             // zone's, or it would drain the zone's oil by pressure flow).
-            // Should that partition not settle (the zones' pressures follow
-            // the partition), the first full node is held to p_c only: its
-            // pressure flow may then draw on the zone, and a zone node
-            // emptied below θ = 0 is held at 0 (the oil balance of such a
-            // step shows it).
-            let strict = step <= STRICT_STEPS;
+            // Should that partition not settle, the first full node is held
+            // to p_c only, for the rest of the solve (the lenient rule, see
+            // `MassConserving::lenient`).
+            if step == STRICT_STEPS + 1 {
+                mc.lenient = true;
+            }
+            let strict = !mc.lenient;
             // A flooded edge holds oil, not gas: no cavity is open to it.
             let top_zone = if frac_top < 1.0 { 1..n - 1 } else { 1..1 };
             for i in top_zone {
@@ -433,10 +451,8 @@ impl ReynoldsSolver {
             let bottom_zone = if frac_bot < 1.0 { 1..n - 1 } else { 1..1 };
             for i in bottom_zone.rev() {
                 if !mc.cav[i] {
-                    if strict && pc[i] != p_c {
+                    if strict {
                         pc[i] = pc[i].max(prob.p_bot_pa);
-                    } else if strict {
-                        pc[i] = prob.p_bot_pa;
                     }
                     break;
                 }
@@ -477,7 +493,6 @@ impl ReynoldsSolver {
                 } else {
                     kp
                 };
-                let p_coef = [-km, km + kp, -kp];
                 let mut t_coef = [0.0, th_coef, 0.0];
                 if upwind_left {
                     t_coef[1] += rp;
@@ -486,6 +501,32 @@ impl ReynoldsSolver {
                     t_coef[2] += rp;
                     t_coef[1] -= rm;
                 }
+                // Under the lenient rule a zone's gas pushes its last node's
+                // oil into the full film: that face's pressure flow carries
+                // the node's film fraction, k (p_zone − p_full) θ_zone, with
+                // p_full from the last iterate (so the term is linear in θ
+                // and the node cannot be emptied below θ = 0).
+                let (mut km, mut kp) = (km, kp);
+                if mc.lenient {
+                    let zone = |j: usize| j >= 1 && j <= n - 2 && mc.cav[j] && pc[j] > p_c;
+                    let full = |j: usize| j >= 1 && j <= n - 2 && !mc.cav[j];
+                    let po = &self.p_old;
+                    if zone(i) && full(i + 1) && pc[i] > po[i + 1] {
+                        t_coef[1] += kp * (pc[i] - po[i + 1]);
+                        kp = 0.0;
+                    } else if full(i) && zone(i + 1) && pc[i + 1] > po[i] {
+                        t_coef[2] -= kp * (pc[i + 1] - po[i]);
+                        kp = 0.0;
+                    }
+                    if zone(i - 1) && full(i) && pc[i - 1] > po[i] {
+                        t_coef[0] -= km * (pc[i - 1] - po[i]);
+                        km = 0.0;
+                    } else if full(i - 1) && zone(i) && pc[i] > po[i - 1] {
+                        t_coef[1] += km * (pc[i] - po[i - 1]);
+                        km = 0.0;
+                    }
+                }
+                let p_coef = [-km, km + kp, -kp];
                 let (mut lo, mut di, mut up, mut rhs) = (0.0, 0.0, 0.0, -th_const);
                 for (slot, j) in [i - 1, i, i + 1].into_iter().enumerate() {
                     let boundary = j == 0 || j == n - 1;
