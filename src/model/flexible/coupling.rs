@@ -67,6 +67,13 @@ impl FlexibleRing {
         // Step length of the coupled Newton update: halved after an iterate
         // whose film had no finite pressure, regained after a good one.
         let mut damp: f64 = 1.0;
+        // Relaxation of the coupled update against a two-cycle: halved each
+        // time the balance residual changes sign without halving (the
+        // joint update of h and the deflection overshooting the root from
+        // both sides, where a station's load jumps as a meniscus crosses a
+        // node), down to 1/16.
+        let mut relax: f64 = 1.0;
+        let mut prev_r = f64::NAN;
         let mut converged = false;
         let mut full_rheology = false;
         let mut iterations = 0;
@@ -148,10 +155,21 @@ impl FlexibleRing {
             // of magnitude near a high spot and would poison the bracket.
             if settled {
                 if self.rigid || du_prev < BRACKET_RESET {
+                    // The new bound replaces an opposite one it crosses: the
+                    // smallest clearance of a slightly different shape (the
+                    // deflection still moves within BRACKET_RESET) is not
+                    // the same measure, and bisecting a crossed bracket
+                    // held the iterates in a two-cycle around it.
                     if r < 0.0 {
                         bracket.0 = Some(c_min);
+                        if bracket.1.is_some_and(|hi| hi <= c_min) {
+                            bracket.1 = None;
+                        }
                     } else {
                         bracket.1 = Some(c_min);
+                        if bracket.0.is_some_and(|lo| lo >= c_min) {
+                            bracket.0 = None;
+                        }
                     }
                 } else {
                     bracket = (None, None);
@@ -199,6 +217,13 @@ impl FlexibleRing {
                 }
             }
             last_film_failure = None;
+            if settled {
+                let r_rel = r / scale;
+                if r_rel * prev_r < 0.0 && r_rel.abs() > 0.5 * prev_r.abs() {
+                    relax = (0.5 * relax).max(1.0 / 16.0);
+                }
+                prev_r = r_rel;
+            }
             last_residuals = (r.abs() / scale, dl_rel, du_rel);
             let coupled = balanced && du_rel < COUPLING_TOL && dl_rel < COUPLING_TOL;
             if coupled && settled {
@@ -212,7 +237,7 @@ impl FlexibleRing {
             // Under-relax when the update would close any station's film by
             // more than 5× in one iteration (a violent first step, say).
             let ubar_cur = ubar;
-            let mut alpha: f64 = damp;
+            let mut alpha: f64 = damp * relax;
             for j in 0..n {
                 let c_now = h - (self.work.u[j] - ubar_cur) + self.bore_gap[j];
                 let c_next = h_new - (self.work.u_new[j] - ubar_new) + self.bore_gap[j];
