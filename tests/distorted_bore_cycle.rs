@@ -90,3 +90,38 @@ fn rigid_ring_on_the_high_spots_reports_the_film_load_capacity() {
     let msg = err.to_string();
     assert!(msg.contains("crank angle") && msg.contains("surface.elastic_deflection"));
 }
+
+/// The mass-conserving film (docs/model.md §12.5) on the distorted bore,
+/// flooded: the flexible ring runs a periodic cycle (before the coupling's
+/// crossed-bracket and relaxation rules of §7 it stopped 2° after TDC, the
+/// iterates in a two-cycle around the root), closes the cycle's oil
+/// balance to round-off (1e−6, the campaign's bound; measured 1e−17), and
+/// stays close to the Swift–Stieber cycle on the same bore: the friction
+/// power within 15 % (measured 13.48 against 14.82 W: the mass-conserving
+/// film ruptures and reforms where Swift–Stieber's is full) and the
+/// smallest film within 15 % (0.079 against 0.083 µm).
+#[test]
+fn flexible_ring_runs_the_mass_conserving_film_on_the_distorted_bore() {
+    let mc = solve(preset(&["lubricant.cavitation_model=\"mass_conserving\""]))
+        .expect("the mass-conserving film runs in the distorted bore");
+    let (m, s) = (&mc.summary, &flexible().summary);
+    assert!(m.periodic, "not periodic");
+    assert!(
+        m.oil_mass_balance_error < 1e-6,
+        "oil balance {}",
+        m.oil_mass_balance_error
+    );
+    let rel = |a: f64, b: f64| (a - b).abs() / b;
+    assert!(
+        rel(m.mean_power_friction_W, s.mean_power_friction_W) < 0.15,
+        "friction {} W against {} W",
+        m.mean_power_friction_W,
+        s.mean_power_friction_W
+    );
+    assert!(
+        rel(m.min_h_um, s.min_h_um) < 0.15,
+        "min film {} µm against {} µm",
+        m.min_h_um,
+        s.min_h_um
+    );
+}
