@@ -18,9 +18,8 @@
 //! the balance needs has no finite pressure between rigid surfaces (the
 //! Swift–Stieber film has none there either: the rigid-surface limit, not
 //! this film's solver); 4 at a force balance whose load jumps with the
-//! partition. (At stop 21, before the lenient rule for a starved edge's
-//! gas, 16 film solves within 2° of TDC did not settle: 11 of 15 and 43
-//! of 60 ran.) Run them with `cargo test --release --test
+//! partition. (Before the lenient rule for a starved edge's gas, 16 film
+//! solves within 2° of TDC did not settle: 11 of 15 and 43 of 60 ran.) Run them with `cargo test --release --test
 //! mass_conserving_campaign -- --ignored`.
 
 use rayon::prelude::*;
