@@ -50,6 +50,12 @@ pub fn cycle_plots_ui(
                 let s = nice_step((g.bounds.1 - g.bounds.0) / 4.0);
                 [s / 2.0, s, 2.0 * s]
             }))
+            .y_axis_formatter(|m, range| {
+                tick_label(
+                    m.value,
+                    nice_step((range.end() - range.start()) / 4.0) / 2.0,
+                )
+            })
             .allow_scroll(false)
             .show(ui, |pu| {
                 for b in &spec.bands {
@@ -109,6 +115,30 @@ pub fn cycle_plots_ui(
     rects
 }
 
+/// A y tick label with the decimals the finest grid step `finest` needs,
+/// trailing zeros dropped: egui_plot's own labels take their decimals from
+/// each mark's coarsest step, which at a 2 × 10^k step printed 0.04 as
+/// "0.0" and 0.5 as "0", so that a film fraction of 0.13 seemed to lie
+/// below zero.
+pub fn tick_label(value: f64, finest: f64) -> String {
+    let decimals = if finest.is_finite() && finest > 0.0 {
+        ((-finest.log10()).ceil() + 1.0).clamp(0.0, 12.0) as usize
+    } else {
+        3
+    };
+    let s = format!("{value:.decimals$}");
+    let s = if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    };
+    if s == "-0" {
+        "0".to_string()
+    } else {
+        s
+    }
+}
+
 /// The smallest of 1, 2, 5 × 10^k at least `x`.
 pub fn nice_step(x: f64) -> f64 {
     if !(x.is_finite() && x > 0.0) {
@@ -120,4 +150,23 @@ pub fn nice_step(x: f64) -> f64 {
         .map(|m| m * mag)
         .find(|s| *s >= x * (1.0 - 1e-9))
         .unwrap_or(10.0 * mag)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::tick_label;
+
+    #[test]
+    fn tick_labels_carry_the_finest_steps_digits() {
+        assert_eq!(tick_label(0.04, 0.01), "0.04");
+        assert_eq!(tick_label(0.06, 0.01), "0.06");
+        assert_eq!(tick_label(0.0, 0.01), "0");
+        assert_eq!(tick_label(0.5, 0.25), "0.5");
+        assert_eq!(tick_label(0.25, 0.25), "0.25");
+        assert_eq!(tick_label(1.0, 0.25), "1");
+        assert_eq!(tick_label(25.0, 2.5), "25");
+        assert_eq!(tick_label(-0.0, 1.0), "0");
+        assert_eq!(tick_label(10000.0, 2500.0), "10000");
+        assert_eq!(tick_label(-200.0, 50.0), "-200");
+    }
 }
