@@ -109,6 +109,8 @@ pub struct PlotSpec {
     pub series: Vec<Series>,
     /// Bands.
     pub bands: Vec<Band>,
+    /// Values the y axis always spans (a film fraction's 0 and 1).
+    pub y_include: Vec<f64>,
 }
 
 /// Crank-angle axis label.
@@ -231,6 +233,7 @@ pub fn cycle_specs(sources: &[Source<'_>], sigma_um: f64) -> Vec<PlotSpec> {
         y_label: "h_min (µm)".into(),
         series: Vec::new(),
         bands: Vec::new(),
+        y_include: Vec::new(),
     };
     if sigma_um.is_finite() && sigma_um > 0.0 {
         film.bands.push(Band {
@@ -253,6 +256,7 @@ pub fn cycle_specs(sources: &[Source<'_>], sigma_um: f64) -> Vec<PlotSpec> {
         y_label: "friction force (N)".into(),
         series: Vec::new(),
         bands: Vec::new(),
+        y_include: Vec::new(),
     };
     let mut power = PlotSpec {
         id: "power",
@@ -261,6 +265,7 @@ pub fn cycle_specs(sources: &[Source<'_>], sigma_um: f64) -> Vec<PlotSpec> {
         y_label: "power loss (W)".into(),
         series: Vec::new(),
         bands: Vec::new(),
+        y_include: Vec::new(),
     };
     let mut pressure = PlotSpec {
         id: "pressure",
@@ -269,6 +274,7 @@ pub fn cycle_specs(sources: &[Source<'_>], sigma_um: f64) -> Vec<PlotSpec> {
         y_label: "pressure (bar)".into(),
         series: Vec::new(),
         bands: Vec::new(),
+        y_include: Vec::new(),
     };
     let mut gas = PlotSpec {
         id: "blowby",
@@ -277,6 +283,7 @@ pub fn cycle_specs(sources: &[Source<'_>], sigma_um: f64) -> Vec<PlotSpec> {
         y_label: "blow-by to crankcase (mg/s), gas power (W)".into(),
         series: Vec::new(),
         bands: Vec::new(),
+        y_include: Vec::new(),
     };
     let mut strain = PlotSpec {
         id: "strain",
@@ -285,6 +292,7 @@ pub fn cycle_specs(sources: &[Source<'_>], sigma_um: f64) -> Vec<PlotSpec> {
         y_label: "strain energy (mJ)".into(),
         series: Vec::new(),
         bands: Vec::new(),
+        y_include: Vec::new(),
     };
     let mut oil = PlotSpec {
         id: "oil",
@@ -293,6 +301,7 @@ pub fn cycle_specs(sources: &[Source<'_>], sigma_um: f64) -> Vec<PlotSpec> {
         y_label: "film fraction (−)".into(),
         series: Vec::new(),
         bands: Vec::new(),
+        y_include: vec![0.0, 1.0],
     };
     for src in sources {
         for &(plot, what, idx, column, scale) in LINES {
@@ -347,6 +356,10 @@ pub fn y_range(spec: &PlotSpec) -> (f64, f64) {
     }
     for b in &spec.bands {
         lo = lo.min(b.lo);
+    }
+    for &v in &spec.y_include {
+        lo = lo.min(v);
+        hi = hi.max(v);
     }
     if hi - lo < 1e-12 {
         hi = lo + 1.0;
