@@ -188,6 +188,25 @@ fn starved_load_converges_under_refinement() {
     assert!((w[3] - w[2]).abs() / w[3] < 0.02, "loads {w:?}");
 }
 
+/// The numbers of the first `N` non-comment lines of a recorded station
+/// state in `tests/data/` (lists in brackets, separated by commas or
+/// spaces).
+fn recorded_state<const N: usize>(file: &str) -> [Vec<f64>; N] {
+    let path = format!("{}/tests/data/{file}", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).expect("state file");
+    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+    std::array::from_fn(|_| {
+        lines
+            .next()
+            .expect("a line of the state")
+            .trim_matches(|c| c == '[' || c == ']')
+            .split(|c: char| c == ',' || c.is_whitespace())
+            .filter(|v| !v.is_empty())
+            .map(|v| v.parse().expect("number"))
+            .collect()
+    })
+}
+
 /// A state where the partition and the piezo-viscous rheology trade places
 /// (recorded from the flexible ring on the distorted motored preset near
 /// TDC: a zone at the top edge's 25 bar, full or cavitated by a hair as η
@@ -199,23 +218,7 @@ fn starved_load_converges_under_refinement() {
 /// oil balance to round-off (1e−10) all the same.
 #[test]
 fn a_partition_that_trades_places_with_the_rheology_is_held() {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/tests/data/mc_held_partition_state.txt"
-    ))
-    .expect("state file");
-    let lines: Vec<&str> = text.lines().filter(|l| !l.starts_with('#')).collect();
-    let vec = |l: &str| -> Vec<f64> {
-        l.trim_matches(|c| c == '[' || c == ']')
-            .split(',')
-            .map(|v| v.trim().parse().expect("number"))
-            .collect()
-    };
-    let (x, h, theta_old) = (vec(lines[0]), vec(lines[1]), vec(lines[2]));
-    let s: Vec<f64> = lines[3]
-        .split_whitespace()
-        .map(|v| v.parse().expect("number"))
-        .collect();
+    let [x, h, theta_old, s] = recorded_state::<4>("mc_held_partition_state.txt");
     let mut solver = ReynoldsSolver::with_nodes(x);
     solver.set_mass_conserving(true, None);
     let st = solver.mass_conserving_mut().expect("on");
@@ -261,22 +264,7 @@ fn a_partition_that_trades_places_with_the_rheology_is_held() {
 /// (1e−10: the same face flux leaves one node and enters the other).
 #[test]
 fn a_starved_edges_gas_pushes_the_oil_through_and_conserves_it() {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/tests/data/mc_gas_push_state.txt"
-    ))
-    .expect("state file");
-    let lines: Vec<&str> = text.lines().filter(|l| !l.starts_with('#')).collect();
-    let vec = |l: &str, sep: char| -> Vec<f64> {
-        l.trim_matches(|c| c == '[' || c == ']')
-            .split(sep)
-            .filter(|v| !v.trim().is_empty())
-            .map(|v| v.trim().parse().expect("number"))
-            .collect()
-    };
-    let (x, h, theta_old) = (vec(lines[0], ','), vec(lines[1], ','), vec(lines[2], ','));
-    let s = vec(lines[3], ' ');
-    let t = vec(lines[4], ' ');
+    let [x, h, theta_old, s, t] = recorded_state::<5>("mc_gas_push_state.txt");
     let rheology = ringlab::physics::lubricant::Lubricant {
         viscosity_pa_s: 9.3634e-3,
         density_kg_m3: 806.0,

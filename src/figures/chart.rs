@@ -67,13 +67,7 @@ fn fmt_tick(v: f64) -> String {
             None => s,
         };
     }
-    let s = format!("{v:.6}");
-    let s = s.trim_end_matches('0').trim_end_matches('.').to_string();
-    if s == "-0" {
-        "0".into()
-    } else {
-        s
-    }
+    crate::output::fixed_trimmed(v, 6)
 }
 
 fn esc(s: &str) -> String {

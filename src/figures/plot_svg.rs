@@ -17,13 +17,7 @@ fn esc(s: &str) -> String {
 }
 
 fn fmt(v: f64) -> String {
-    let s = format!("{v:.4}");
-    let s = s.trim_end_matches('0').trim_end_matches('.').to_string();
-    if s == "-0" {
-        "0".into()
-    } else {
-        s
-    }
+    crate::output::fixed_trimmed(v, 4)
 }
 
 /// The plot as an SVG document of `width` × `height` px.

@@ -19,9 +19,34 @@ pub fn sig(v: f64, digits: usize) -> String {
     format!("{v:.decimals$}")
 }
 
+/// A number with `decimals` fixed decimals, trailing zeros and a bare
+/// decimal point dropped, and "-0" written "0" (axis tick labels).
+pub fn fixed_trimmed(v: f64, decimals: usize) -> String {
+    let s = format!("{v:.decimals$}");
+    let s = if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        s.as_str()
+    };
+    if s == "-0" {
+        "0".into()
+    } else {
+        s.to_string()
+    }
+}
+
 #[cfg(test)]
 mod tests {
-    use super::sig;
+    use super::{fixed_trimmed, sig};
+
+    #[test]
+    fn fixed_decimals_trimmed() {
+        assert_eq!(fixed_trimmed(0.25, 4), "0.25");
+        assert_eq!(fixed_trimmed(2.0, 4), "2");
+        assert_eq!(fixed_trimmed(10000.0, 0), "10000");
+        assert_eq!(fixed_trimmed(-0.00001, 4), "0");
+        assert_eq!(fixed_trimmed(-2.5, 6), "-2.5");
+    }
 
     #[test]
     fn significant_figures_fixed_then_scientific() {

@@ -126,17 +126,7 @@ pub fn tick_label(value: f64, finest: f64) -> String {
     } else {
         3
     };
-    let s = format!("{value:.decimals$}");
-    let s = if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        s
-    };
-    if s == "-0" {
-        "0".to_string()
-    } else {
-        s
-    }
+    crate::output::fixed_trimmed(value, decimals)
 }
 
 /// The smallest of 1, 2, 5 × 10^k at least `x`.

@@ -149,18 +149,19 @@ pub struct MassConserving {
     z: Vec<f64>,
     /// Each node's cavity pressure in the current partition (Pa).
     pc: Vec<f64>,
-    /// Whether this solve holds the first full node beyond a zone open to
-    /// a starved edge to p_c only (the lenient rule), instead of to the
-    /// zone's pressure (the strict rule). Set, for the rest of the solve,
-    /// where the strict rule's partition does not settle: the edge's gas
-    /// above any pressure the film between the zones can hold (a slow ring
-    /// near a reversal, the top land's gas above the film's), so that no
-    /// partition keeps the full nodes at the zone's pressure. The gas then
-    /// pushes the oil through: the zone's last node feeds the full film by
-    /// pressure flow. (Restarted under the strict rule at every rheology
-    /// iteration, the partition swapped between the two rules' solutions,
-    /// and the rheology never settled.) A zone node emptied below θ = 0 is
-    /// held at 0; the step's oil balance shows it.
+    /// Whether this step's solves hold the first full node beyond a zone
+    /// open to a starved edge to p_c only (the lenient rule), instead of to
+    /// the zone's pressure (the strict rule). Set where the strict rule's
+    /// partition does not settle, and kept until the step is committed: the
+    /// edge's gas above any pressure the film between the zones can hold
+    /// (a slow ring near a reversal, the top land's gas above the film's),
+    /// so that no partition keeps the full nodes at the zone's pressure.
+    /// The gas then pushes the oil through: the zone's last node feeds the
+    /// full film by pressure flow carrying its film fraction (see
+    /// `mixed_active_set`), so it cannot be emptied below θ = 0. (Restarted
+    /// under the strict rule at every rheology iteration, the partition
+    /// swapped between the two rules' solutions, and the rheology never
+    /// settled.)
     lenient: bool,
     /// The deformed film of the elastic fixed point (m; work array).
     pub(super) film_m: Vec<f64>,
@@ -431,7 +432,7 @@ impl ReynoldsSolver {
             // it would take, were it to empty (it must not fall below the
             // zone's, or it would drain the zone's oil by pressure flow).
             // Should that partition not settle, the first full node is held
-            // to p_c only, for the rest of the solve (the lenient rule, see
+            // to p_c only, for the rest of the step (the lenient rule, see
             // `MassConserving::lenient`).
             if step == STRICT_STEPS + 1 {
                 mc.lenient = true;
