@@ -125,3 +125,33 @@ fn flexible_ring_runs_the_mass_conserving_film_on_the_distorted_bore() {
         s.min_h_um
     );
 }
+
+/// The mass-conserving film on the distorted bore, starved (0.3 µm on the
+/// liner, issue 15's starved case): the flexible ring runs a periodic
+/// cycle (before the gas path through a zone open to both starved edges,
+/// docs/model.md §12.5, it stopped at −94.9°, the load jumping where such
+/// a zone split in two), closes the oil balance to round-off (1e−6;
+/// measured 5e−18), is starved all cycle, and keeps a thinner smallest
+/// film than the flooded ring on the same bore (measured 0.072 against
+/// 0.079 µm), as on the round bore.
+#[test]
+fn a_starved_flexible_ring_runs_on_the_distorted_bore() {
+    let mc = "lubricant.cavitation_model=\"mass_conserving\"";
+    let starved = solve(preset(&[mc, "lubricant.oil_supply_um=0.3"]))
+        .expect("the starved film runs in the distorted bore");
+    let flooded = solve(preset(&[mc])).expect("flooded");
+    let (s, f) = (&starved.summary, &flooded.summary);
+    assert!(s.periodic, "not periodic");
+    assert!(
+        s.oil_mass_balance_error < 1e-6,
+        "oil balance {}",
+        s.oil_mass_balance_error
+    );
+    assert!(s.starved_fraction > 0.5, "starved {}", s.starved_fraction);
+    assert!(
+        s.min_h_um < f.min_h_um,
+        "starved {} µm, flooded {} µm",
+        s.min_h_um,
+        f.min_h_um
+    );
+}

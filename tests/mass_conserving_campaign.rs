@@ -3,24 +3,29 @@
 //! `ringlab::validation::robustness` (speed 1000–9000 rpm, σ 0.15–0.8 µm,
 //! η0 3–20 mPa·s, crown 2–20 µm, liner 90–180 °C at TDC, ξκσ 0.002–0.06,
 //! closed gap 0.15–0.5 mm) on every round-bore preset with all three
-//! models, without the bore distortion (the flexible ring on a distorted
-//! bore does not yet run with this film: docs/model.md §12.5), and for each
+//! models, without the bore distortion (most distorted engines stop at
+//! the rigid-surface load capacity of the robustness campaign, whatever
+//! the film), and for each
 //! case one of: a flooded inlet, a uniform supply of 0.2–2 µm, oil
 //! transport (the oil control ring's film 0.5–2 µm), or a flooded film on
 //! elastic surfaces. Every case must run to the end and close its cycle's
 //! oil balance to 1e−6 (round-off: the node equations telescope).
 //!
-//! **Not yet passing, so not run by `cargo test`:** on the seed 1515, 13
-//! of the first 15 cases (two cycles each) and 52 of the next 60 (at the
-//! presets' own settings) run to the end, each with its oil balance closed
-//! to round-off. Of the 10 others, 6 stop at a station's load capacity: a
-//! starved ring within about 35° of TDC, where the film at the clearance
-//! the balance needs has no finite pressure between rigid surfaces (the
-//! Swift–Stieber film has none there either: the rigid-surface limit, not
-//! this film's solver); 4 at a force balance whose load jumps with the
-//! partition. (Before the lenient rule for a starved edge's gas, 16 film
-//! solves within 2° of TDC did not settle: 11 of 15 and 43 of 60 ran.) Run them with `cargo test --release --test
-//! mass_conserving_campaign -- --ignored`.
+//! The first 15 cases (every preset with every model, two cycles each)
+//! run in `cargo test` (about 2 s). **The next 60 are not yet passing, so
+//! not run by `cargo test`:** on the seed 1515, 58 of them run to the end,
+//! each with its oil balance closed to round-off. Case 57 (blow-by,
+//! ξκσ = 0.0034, firing TDC) stops at a station's load capacity, the film
+//! 8 nm thin, where the Swift–Stieber film stops too at the same crank
+//! angle: the rigid-surface limit of the robustness campaign, not this
+//! film's. Case 36 (flexible, fired 3000 rpm preset, oil transport) stops
+//! 31° after firing TDC at a force balance whose load jumps by 1.1 %: a
+//! zone open to both starved edges, 29 bar of gas above and 1 bar below,
+//! splits at a node whose partition is not unique (the Swift–Stieber film
+//! runs it). (Before the gas path through such a zone, docs/model.md
+//! §12.5, 13 of the first 15 and 52 of the 60 ran; before the lenient rule
+//! for a starved edge's gas, 11 and 43.) Run them with `cargo test
+//! --release --test mass_conserving_campaign -- --ignored`.
 
 use rayon::prelude::*;
 use ringlab::model::solve;
@@ -104,7 +109,6 @@ fn report(failures: &[String], total: usize) {
 }
 
 #[test]
-#[ignore = "13 of these 15 cases pass today (see the module doc)"]
 fn every_preset_and_model_runs_with_the_mass_conserving_film() {
     let cases: Vec<Case> = (0..15).map(mc_case).collect();
     let failures = run_cases(&cases, &["numerics.max_cycles=2"]);
@@ -112,7 +116,7 @@ fn every_preset_and_model_runs_with_the_mass_conserving_film() {
 }
 
 #[test]
-#[ignore = "60 cases at the presets' own settings (a few minutes); not yet passing (see the module doc)"]
+#[ignore = "60 cases at the presets' own settings (about 15 s); 58 pass today (see the module doc)"]
 fn full_mass_conserving_campaign() {
     let cases: Vec<Case> = (15..75).map(mc_case).collect();
     let failures = run_cases(&cases, &[]);

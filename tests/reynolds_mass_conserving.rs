@@ -297,3 +297,75 @@ fn a_starved_edges_gas_pushes_the_oil_through_and_conserves_it() {
         sum.load_n_per_m
     );
 }
+
+/// A starved film whose every interior node is partly filled, one of them
+/// nearly full, between a starved top edge at 1.10 bar and a starved
+/// bottom edge at 1.013 bar (recorded from the rigid ring on the fired
+/// 4000 rpm preset at 2227 rpm with oil transport, 352°). As the clearance
+/// closes, that node fills and splits the zone in two. The zone open to
+/// both edges carries the gas from one to the other through the layer
+/// (1 − θ) h (docs/model.md §12.5, *Cavity pressure*), so that its pressure
+/// tends to the split partition's as the node fills: the load must be
+/// continuous across the split. With one pressure for the whole zone the
+/// load jumped there by 4.6 N/m, 1.4 % of the ring's load, and the force
+/// balance had no root. Bisected to 1e−15 of the clearance, the load may
+/// differ across the split by the filling node's own share only: its
+/// pressure (the oil's, once full; the gas's at mid-resistance, while
+/// filling) lies between the edge pressures, so at most (P_top − P_bot)
+/// times its control volume, 0.06 N/m here (0.024 N/m found; 4.6 N/m
+/// without the rule), a discretisation error that falls with the node
+/// spacing (the rest of the top zone's pressure
+/// approaches the edge's as the cube of 1 − θ at the filling node). The
+/// oil balance closes to 1e−10.
+#[test]
+fn a_zone_open_to_both_starved_edges_splits_without_a_jump_in_load() {
+    let [x, prof, theta_old, sq, s, t] = recorded_state::<6>("mc_through_zone_state.txt");
+    let rheology = ringlab::physics::lubricant::Lubricant {
+        viscosity_pa_s: 9.2976e-3,
+        density_kg_m3: 806.0,
+        reference_temp_k: 383.15,
+        pressure_viscosity_1_pa: 2e-8,
+        temperature_viscosity_1_k: 0.04,
+        thermal_expansion_1_k: 6.4e-4,
+    }
+    .at_temperature(t[2]);
+    // (load, any interior node full) at clearance c, from a cold start.
+    let at = |c: f64| {
+        let h: Vec<f64> = prof.iter().map(|v| c + v).collect();
+        let mut solver = ReynoldsSolver::with_nodes(x.clone());
+        solver.set_mass_conserving(true, Some(t[0]));
+        let st = solver.mass_conserving_mut().expect("on");
+        st.theta_old.copy_from_slice(&theta_old);
+        st.dt_s = t[1];
+        let mut prob: FilmProblem<'_> = problem(&h, s[0], sq[0] * c + sq[1], s[1], s[2], 0.0);
+        prob.rheology = rheology;
+        prob.piezo = true;
+        let sum = solver.solve(&prob).expect("converges");
+        let st = solver.mass_conserving().expect("on");
+        assert!(st.balance_error() < 1e-10, "balance {}", st.balance_error());
+        let n = x.len();
+        let full = (1..n - 1).find(|&i| !solver.cavitated()[i]);
+        (sum.load_n_per_m, full)
+    };
+    let (mut lo, mut hi) = (4.000e-7, 4.025e-7);
+    assert!(
+        at(lo).1.is_some() && at(hi).1.is_none(),
+        "the split lies in the bracket"
+    );
+    while hi - lo > 1e-15 * hi {
+        let mid = 0.5 * (lo + hi);
+        if at(mid).1.is_some() {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let ((w_lo, full), (w_hi, _)) = (at(lo), at(hi));
+    let i = full.expect("split");
+    let tol = (s[1] - s[2]) * 0.5 * (x[i + 1] - x[i - 1]);
+    assert!(
+        (w_lo - w_hi).abs() <= tol,
+        "load {w_lo} N/m split, {w_hi} N/m open: jump {} > {tol}",
+        (w_lo - w_hi).abs()
+    );
+}

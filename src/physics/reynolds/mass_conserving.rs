@@ -63,7 +63,16 @@
 //! ring, not a vacuum. Were a cavity next to a flooded edge at that
 //! edge's pressure, the zone would have two admissible solutions, that
 //! cavity or a full film just below the edge's pressure drawing its oil,
-//! and the piezo-viscous iteration alternated between them. (A cavity
+//! and the piezo-viscous iteration alternated between them. A zone open
+//! to both edges, both starved (every interior node partly filled), is a
+//! path for the gas from the higher edge pressure to the lower: it flows
+//! through the gas layer (1 − θ) h, laminar and isothermal, so that p²
+//! falls linearly with the layer's cumulative resistance ∫ dx/((1 − θ)
+//! h)³. As a node fills, the layer closes there and the zone tends to the
+//! split partition (each part at its own edge's pressure), so the load
+//! stays continuous where the zone splits in two; one pressure for the
+//! whole zone made it jump by (P_top − P_bot) times the upper part's width,
+//! and a force balance had no root there. (A cavity
 //! below the edges' gas pressure would draw
 //! oil in from an edge by pressure flow alone, oil a starved ring does not
 //! have; the Swift–Stieber solver's min(p_cav, P_top, P_bot) allows a
@@ -385,6 +394,60 @@ impl ReynoldsSolver {
         gas(i) && gas(i + 1)
     }
 
+    /// The gas pressure along a cavitated zone open to both edges (every
+    /// interior node partly filled, both edges starved): the gas flows
+    /// from the higher edge pressure to the lower through the gas layer
+    /// (1 − θ) h the partial film leaves, laminar and isothermal, so that
+    /// p² falls linearly with the layer's cumulative resistance
+    /// ∫ dx/((1 − θ) h)³ (the face-leakage law of docs/model.md §12.4 in
+    /// each interval, with θ the larger of its two nodes'). As one node
+    /// fills (θ → 1) its intervals close and the pressure tends to the
+    /// upper edge's on one side of it and the lower edge's on the other:
+    /// the partition with that node full, so that the load is continuous
+    /// where the zone splits in two (a single pressure for the whole zone
+    /// made it jump by (P_top − P_bot) times the upper zone's width).
+    fn through_zone_pressure(
+        &self,
+        mc: &MassConserving,
+        h: &[f64],
+        p_top: f64,
+        p_bot: f64,
+        pc: &mut [f64],
+    ) {
+        let n = self.n;
+        if p_top == p_bot {
+            return;
+        }
+        let theta = |j: usize| {
+            if j == 0 {
+                mc.edge_fraction[0]
+            } else if j == n - 1 {
+                mc.edge_fraction[1]
+            } else {
+                mc.theta[j]
+            }
+        };
+        // Cumulative resistance from the top edge to each node (1/m²).
+        // (1 − θ) is floored at 1e−12 so that a nearly full node's
+        // intervals stay finite (their resistance then dominates).
+        let mut cum = Vec::with_capacity(n);
+        cum.push(0.0);
+        for j in 0..n - 1 {
+            let open = (1.0 - theta(j).max(theta(j + 1))).max(1e-12);
+            let gap = open * 0.5 * (h[j] + h[j + 1]);
+            let last = cum[j];
+            cum.push(last + self.dxh[j] / (gap * gap * gap));
+        }
+        let total = cum[n - 1];
+        if !total.is_finite() || total <= 0.0 {
+            return;
+        }
+        let (a, b) = (p_top * p_top, p_bot * p_bot);
+        for i in 1..n - 1 {
+            pc[i] = (a + (b - a) * cum[i] / total).max(0.0).sqrt();
+        }
+    }
+
     /// θ at node j: the inlet fraction at the inlet edge, 1 at the other
     /// edge, the unknown or 1 inside.
     fn theta_at(mc: &MassConserving, j: usize, n: usize) -> f64 {
@@ -458,6 +521,10 @@ impl ReynoldsSolver {
                     break;
                 }
                 pc[i] = prob.p_bot_pa;
+            }
+            // A zone open to both starved edges: the gas flows through it.
+            if frac_top < 1.0 && frac_bot < 1.0 && mc.cav[1..n - 1].iter().all(|&c| c) {
+                self.through_zone_pressure(mc, h, prob.p_top_pa, prob.p_bot_pa, &mut pc);
             }
             for i in 1..n - 1 {
                 // No pressure flow between two partly filled nodes (Elrod's
