@@ -76,12 +76,14 @@ fn run_cases(cases: &[Case], extra: &[&str]) -> Vec<String> {
                 Ok(r) => {
                     let s = &r.summary;
                     eprintln!(
-                        "case {:3} ok  {} cycles  P_f {:.2} W  h_min {:.4} µm  oil balance {:.1e}  ({})",
+                        "case {:3} ok  {} cycles  P_f {:.2} W  h_min {:.4} µm  oil balance {:.1e}  jumps {} ({:.1e})  ({})",
                         c.index,
                         s.cycles,
                         s.mean_power_friction_W,
                         s.min_h_um,
                         s.oil_mass_balance_error,
+                        s.steps_at_load_jump,
+                        s.max_load_jump_fraction,
                         c.command_line()
                     );
                     (s.oil_mass_balance_error >= 1e-6).then(|| {

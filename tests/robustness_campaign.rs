@@ -45,12 +45,13 @@ fn run_cases(cases: &[Case], extra: &[&str]) -> Vec<String> {
                 Ok(r) => {
                     let s = &r.summary;
                     eprintln!(
-                        "case {:3} ok  {:5.1} s  {} cycles  P_f {:.2} W  h_min {:.4} µm  ({})",
+                        "case {:3} ok  {:5.1} s  {} cycles  P_f {:.2} W  h_min {:.4} µm  jumps {}  ({})",
                         c.index,
                         secs,
                         s.cycles,
                         s.mean_power_friction_W,
                         s.min_h_um,
+                        s.steps_at_load_jump,
                         c.command_line()
                     );
                     None

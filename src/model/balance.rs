@@ -34,6 +34,21 @@ pub enum RootFailure {
     Collapsed { h: f64, residual: f64 },
 }
 
+/// Largest force-balance residual, relative to the load, with which a
+/// step is accepted where the clearance bracket has collapsed (to 1e−9 of
+/// the clearance) onto a jump of the film's load: 2 %. The discrete
+/// mass-conserving film can have two solutions at one clearance (a starved
+/// zone's partition, full or partly filled at a few nodes), so its load
+/// is discontinuous there and no clearance balances the ring better; the
+/// clearance itself is determined, and the one-sided residual is the
+/// jump's share left over. The jumps met on the random campaigns were
+/// 1.3 % at most and vanished with a finer face grid (121 nodes). The
+/// models first try the step in sub-steps at their own, tight tolerance;
+/// a step so accepted is recorded (`Frame::load_jump_fraction`, the
+/// summary's `steps_at_load_jump`), and a larger jump stops the run with
+/// [`super::error::SolveError::LoadJump`].
+pub const LOAD_JUMP_ACCEPT: f64 = 2e-2;
+
 /// Smallest and largest clearances searched (m).
 pub const H_MIN_M: f64 = 1e-10;
 /// Largest clearance searched (m).

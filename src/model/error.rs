@@ -37,6 +37,20 @@ pub enum SolveError {
         unbalanced: Option<f64>,
         situation: CapacitySituation,
     },
+    /// The film's load jumps at the clearance the balance needs by more
+    /// than [`super::balance::LOAD_JUMP_ACCEPT`] of the ring load: the
+    /// clearance bracket has shrunk to 1e−9 of itself between two film
+    /// solutions, one on either side (a mass-conserving film's partition,
+    /// full or partly filled at a few nodes).
+    #[error(
+        "the film's load jumps at crank angle {crank_deg:.2}°: at a film of {film_um:.3} µm its two solutions, one on either side, leave {:.1} % of the ring's load unbalanced, and no film between them balances it; a finer face grid (numerics.nodes_x) or a shorter crank step (numerics.crank_step_deg) may pass",
+        100.0 * unbalanced
+    )]
+    LoadJump {
+        crank_deg: f64,
+        film_um: f64,
+        unbalanced: f64,
+    },
     /// The gas network failed.
     #[error("gas network failed at crank angle {crank_deg:.2}°: {cause}")]
     Gas { crank_deg: f64, cause: GasError },
@@ -111,6 +125,7 @@ impl SolveError {
                 | Self::Balance { .. }
                 | Self::Coupling { .. }
                 | Self::LoadCapacity { .. }
+                | Self::LoadJump { .. }
                 | Self::Ring(_)
         )
     }
@@ -147,5 +162,19 @@ mod tests {
         .advice();
         assert!(starved.contains("lubricant.oil_supply_um"), "{starved}");
         assert!(starved.contains(", or raise the oil supply"), "{starved}");
+    }
+
+    #[test]
+    fn a_load_jump_names_its_size_and_the_remedies() {
+        let e = SolveError::LoadJump {
+            crank_deg: 31.38,
+            film_um: 0.997,
+            unbalanced: 0.0263,
+        };
+        let msg = e.to_string();
+        assert!(msg.contains("31.38°") && msg.contains("0.997 µm"), "{msg}");
+        assert!(msg.contains("2.6 %"), "{msg}");
+        assert!(msg.contains("numerics.nodes_x") && msg.contains("numerics.crank_step_deg"));
+        assert!(e.may_pass_with_smaller_steps());
     }
 }

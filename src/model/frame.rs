@@ -64,6 +64,12 @@ pub struct Frame {
     pub coupling_iterations: u32,
     /// Sub-steps the ring–film solve split this crank step into (1: none).
     pub substeps: u32,
+    /// The force-balance residual, relative to the load, with which the
+    /// step was accepted at a jump of the film's load (the clearance found
+    /// to 1e−9, the film's load discontinuous there; see
+    /// `balance::LOAD_JUMP_ACCEPT`); 0 where the balance holds to its
+    /// tolerance.
+    pub load_jump_fraction: f64,
     /// Top-land pressure P1 (Pa), blow-by model.
     pub p_topland_pa: f64,
     /// Groove pressure behind the ring P2 (Pa), blow-by model.
@@ -141,6 +147,7 @@ impl Frame {
             deflection_max_m: nan,
             coupling_iterations: 0,
             substeps: 1,
+            load_jump_fraction: 0.0,
             p_topland_pa: nan,
             p_behind_ring_pa: nan,
             p_second_land_pa: nan,

@@ -13,7 +13,7 @@
 //! updated once per evaluation (lagged) and the iteration continues until it
 //! has settled too, so the balance and the rheology converge together.
 
-use super::balance::{solve_monotone, RootFailure};
+use super::balance::{solve_monotone, Root, RootFailure, LOAD_JUMP_ACCEPT};
 use super::error::SolveError;
 use super::frame::Frame;
 use super::history::History;
@@ -178,6 +178,31 @@ impl RigidRing {
                 break;
             }
         }
+        // A bracket collapsed onto a jump of the film's load (two film
+        // solutions, one on either side; `LOAD_JUMP_ACCEPT`): accepted at
+        // the last evaluation, its residual recorded, if the jump is small.
+        let mut jump = 0.0;
+        if let (Err(RootFailure::Collapsed { h, residual }), Some((l, st))) = (&outcome, &last) {
+            let scale = applied.abs().max(l.w_hydro.abs() + l.w_asperity.abs());
+            let frac = residual / scale;
+            // Only a jump between two finite films (not onto a trial
+            // clearance with no finite film), at the state kept.
+            if residual.abs() < 0.5 * UNBOUNDED_RESIDUAL && st.clearance_m == *h {
+                if frac.abs() <= LOAD_JUMP_ACCEPT {
+                    jump = frac;
+                    outcome = Ok(Root {
+                        h: *h,
+                        iterations: used,
+                    });
+                } else {
+                    return Err(SolveError::LoadJump {
+                        crank_deg: ctx.crank_deg,
+                        film_um: l.h_min_m * 1e6,
+                        unbalanced: frac.abs(),
+                    });
+                }
+            }
+        }
         let root = outcome.map_err(|f| match (f, last_err.take()) {
             (RootFailure::Evaluation(_), Some(cause)) => SolveError::Film {
                 crank_deg: ctx.crank_deg,
@@ -188,7 +213,7 @@ impl RigidRing {
                 reason: describe(&f),
             },
         })?;
-        let root = super::balance::Root {
+        let root = Root {
             h: root.h,
             iterations: root.iterations.max(used),
         };
@@ -216,6 +241,7 @@ impl RigidRing {
         frame.friction_boundary_n = loads.friction_boundary * c;
         frame.p_max_film_pa = loads.film.p_max_pa;
         frame.balance_iterations = root.iterations;
+        frame.load_jump_fraction = jump;
         Ok(loads)
     }
 }

@@ -76,6 +76,12 @@ pub struct Summary {
     pub mean_coupling_iterations: f64,
     /// Largest film–ring coupling iterations (0 for rigid).
     pub max_coupling_iterations: u32,
+    /// Steps of the cycle accepted at a jump of the film's load (the
+    /// clearance found to 1e−9, the load discontinuous there: two film
+    /// solutions, one on either side), and the largest force-balance
+    /// residual so accepted, relative to the load (0 if none).
+    pub steps_at_load_jump: usize,
+    pub max_load_jump_fraction: f64,
     /// Cycle-mean gas power loss (W), blow-by model (NaN otherwise).
     pub mean_power_gas_W: f64,
     /// Mean gas power / mean friction power (−).
@@ -337,6 +343,14 @@ pub fn summarize(frames: &[Frame], ctx: &SummaryContext<'_>) -> Summary {
             .map(|f| f.coupling_iterations)
             .max()
             .unwrap_or(0),
+        steps_at_load_jump: frames
+            .iter()
+            .filter(|f| f.load_jump_fraction != 0.0)
+            .count(),
+        max_load_jump_fraction: frames
+            .iter()
+            .map(|f| f.load_jump_fraction.abs())
+            .fold(0.0, f64::max),
         wall_time_s: f64::NAN,
     }
 }

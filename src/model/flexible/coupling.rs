@@ -61,6 +61,8 @@ impl FlexibleRing {
         // moves (deflection change above BRACKET_RESET), the bracket is
         // forgotten: it belongs to a different shape.
         let mut bracket: (Option<f64>, Option<f64>) = (None, None);
+        // The residual left where a collapsed bracket was accepted (0: none).
+        let mut jump = 0.0;
         let mut du_prev = f64::INFINITY;
         // The last iterate whose films all solved: its h (its u in u_good).
         let mut last_good: Option<f64> = None;
@@ -212,8 +214,9 @@ impl FlexibleRing {
             // either side), so no clearance balances it better. Accepted
             // when the jump is below JUMP_TOL of the load.
             if let (Some(lo), Some(hi)) = bracket {
-                if hi - lo <= 1e-9 * hi && r.abs() <= JUMP_TOL * scale {
+                if hi - lo <= 1e-9 * hi && r.abs() <= self.jump_accept * scale {
                     balanced = true;
+                    jump = r / scale;
                 }
             }
             last_film_failure = None;
@@ -261,6 +264,8 @@ impl FlexibleRing {
             ));
         }
         self.accept_step(ctx, h, applied, iterations, frame);
+        // Recorded only beyond the coupling's own tolerance.
+        frame.load_jump_fraction = if jump.abs() > JUMP_TOL { jump } else { 0.0 };
         Ok(())
     }
 
@@ -560,11 +565,24 @@ impl FlexibleRing {
         // film has no finite pressure (bracket collapsed onto a film
         // failure, or film failures to the end), with the load short.
         let collapsed = matches!(bracket, (Some(lo), Some(hi)) if hi - lo <= 1e-6 * hi);
-        if last_film_failure.is_some() || (collapsed && last_residuals.0 > JUMP_TOL) {
-            let ubar = self.mean(&self.work.u);
-            let (j_tight, c_tight) = (0..n)
-                .map(|j| (j, h - (self.work.u[j] - ubar) + self.bore_gap[j]))
-                .fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
+        let ubar = self.mean(&self.work.u);
+        let tightest = (0..n)
+            .map(|j| (j, h - (self.work.u[j] - ubar) + self.bore_gap[j]))
+            .fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
+        // A bracket shrunk to 1e−9 between two finite films: the load
+        // jumps. (Shrunk only to 1e−6, the iterations spent, the load
+        // rises steeply towards a rigid-surface film's largest load:
+        // the load capacity below.)
+        let jumped = matches!(bracket, (Some(lo), Some(hi)) if hi - lo <= 1e-9 * hi);
+        if last_film_failure.is_none() && jumped && last_residuals.0 > self.jump_accept {
+            return SolveError::LoadJump {
+                crank_deg: ctx.crank_deg,
+                film_um: tightest.1.max(0.0) * 1e6,
+                unbalanced: last_residuals.0,
+            };
+        }
+        if last_film_failure.is_some() || (collapsed && last_residuals.0 > self.jump_accept) {
+            let (j_tight, c_tight) = tightest;
             return SolveError::LoadCapacity {
                 crank_deg: ctx.crank_deg,
                 theta_deg: self.theta[j_tight].to_degrees(),

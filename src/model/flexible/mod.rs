@@ -31,6 +31,7 @@
 //! global balance holds to the balance tolerance and the total load and the
 //! deflection change by less than 1e−4 relative between iterations.
 
+use super::balance::LOAD_JUMP_ACCEPT;
 use super::error::SolveError;
 use super::frame::{FieldFrame, Frame};
 use super::history::History;
@@ -154,6 +155,11 @@ pub struct FlexibleRing {
     last_step: Option<(StepContext, Boundary)>,
     /// Largest film stiffness handed to the ring (N/m²), [`FOUNDATION_CAP_MODULI`] E'.
     k_cap: f64,
+    /// Largest residual, relative to the load, accepted where the bracket
+    /// has collapsed onto a jump of the load: [`JUMP_TOL`], or
+    /// [`LOAD_JUMP_ACCEPT`] for the last try of a step whose sub-steps
+    /// all met such a jump.
+    jump_accept: f64,
     /// Scratch space of the coupled step.
     work: Workspace,
 }
@@ -208,6 +214,7 @@ impl FlexibleRing {
             lubricant: p.lubricant,
             last_step: None,
             k_cap: FOUNDATION_CAP_MODULI * p.asperity_model().composite_modulus_pa,
+            jump_accept: JUMP_TOL,
             work,
         };
         ring.set_position(
@@ -349,8 +356,11 @@ impl FlexibleRing {
     /// (crank angle, position, speed, pressures, temperature) interpolated
     /// linearly from the previous step: a shorter step changes the film
     /// less between iterates and makes the squeeze stiffer, both of which
-    /// help the coupling. Only when the finest split fails too does the
-    /// error reach the caller.
+    /// help the coupling. Should the step and its sub-steps meet a jump of
+    /// the film's load (`SolveError::LoadJump`), the whole step is tried
+    /// once more accepting a jump up to [`LOAD_JUMP_ACCEPT`] of the load,
+    /// recorded in the frame. Only when that fails too does the error
+    /// reach the caller.
     pub fn step(
         &mut self,
         ctx: &StepContext,
@@ -368,6 +378,7 @@ impl FlexibleRing {
             Err(e) if e.may_pass_with_smaller_steps() => e,
             Err(e) => return Err(e),
         };
+        let mut met_jump = matches!(first, SolveError::LoadJump { .. });
         // The mass-conserving films' state at the start of the step: a
         // failed step commits nothing, so it is still theirs (kept only
         // now, off the path of a step that passes first time).
@@ -405,10 +416,32 @@ impl FlexibleRing {
                     self.last_step = Some((*ctx, *bc));
                     return Ok(());
                 }
-                Err(e) if e.may_pass_with_smaller_steps() => last_err = e,
+                Err(e) if e.may_pass_with_smaller_steps() => {
+                    met_jump |= matches!(e, SolveError::LoadJump { .. });
+                    last_err = e;
+                }
                 Err(e) => return Err(e),
             }
             parts *= 2;
+        }
+        if met_jump {
+            self.state.clone_from(&start_state);
+            for (s, theta) in self.stations.iter_mut().zip(&start_films) {
+                s.set_committed_film_fraction(theta);
+            }
+            self.history = start_history;
+            self.jump_accept = LOAD_JUMP_ACCEPT;
+            let outcome = self.step_once(ctx, bc, frame);
+            self.jump_accept = JUMP_TOL;
+            match outcome {
+                Ok(()) => {
+                    frame.substeps = 1;
+                    self.last_step = Some((*ctx, *bc));
+                    return Ok(());
+                }
+                Err(e) if e.may_pass_with_smaller_steps() => last_err = e,
+                Err(e) => return Err(e),
+            }
         }
         self.state = start_state;
         for (s, theta) in self.stations.iter_mut().zip(&start_films) {

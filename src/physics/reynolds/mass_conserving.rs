@@ -523,7 +523,8 @@ impl ReynoldsSolver {
                 pc[i] = prob.p_bot_pa;
             }
             // A zone open to both starved edges: the gas flows through it.
-            if frac_top < 1.0 && frac_bot < 1.0 && mc.cav[1..n - 1].iter().all(|&c| c) {
+            let through = frac_top < 1.0 && frac_bot < 1.0 && mc.cav[1..n - 1].iter().all(|&c| c);
+            if through {
                 self.through_zone_pressure(mc, h, prob.p_top_pa, prob.p_bot_pa, &mut pc);
             }
             for i in 1..n - 1 {
@@ -662,6 +663,13 @@ impl ReynoldsSolver {
             let w = weights(&self.p);
             // A held partition is solved once, as it stands.
             if frozen || (flips.is_empty() && w == mc.edge_weight) {
+                // The gas pressure of a zone open to both edges follows the
+                // film fractions just found (the oil rows do not see it:
+                // no pressure flow between partly filled nodes).
+                if through {
+                    self.through_zone_pressure(mc, h, prob.p_top_pa, prob.p_bot_pa, &mut pc);
+                    self.p[1..n - 1].copy_from_slice(&pc[1..n - 1]);
+                }
                 mc.theta[0] = Self::theta_at(mc, 0, n);
                 mc.theta[n - 1] = Self::theta_at(mc, n - 1, n);
                 mc.pc = pc;
