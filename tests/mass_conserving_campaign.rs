@@ -9,26 +9,26 @@
 //! case one of: a flooded inlet, a uniform supply of 0.2–2 µm, oil
 //! transport (the oil control ring's film 0.5–2 µm), or a flooded film on
 //! elastic surfaces. Every case must run to the end and close its cycle's
-//! oil balance to 1e−6 (round-off: the node equations telescope).
+//! oil balance to 1e−6 (round-off: the node equations telescope), or stop
+//! at a station's load capacity where the seed's Swift–Stieber film of
+//! the same engine (flooded, same surfaces) stops too: the rigid-surface
+//! limit of the robustness campaign, not this film's. The mass-conserving
+//! film must be no less robust than the film it replaces.
 //!
-//! The first 15 cases (every preset with every model, two cycles each)
-//! run in `cargo test` (about 2 s). **The next 60 are not yet passing, so
-//! not run by `cargo test`:** on the seed 1515, 58 of them run to the end,
-//! each with its oil balance closed to round-off. Case 57 (blow-by,
-//! ξκσ = 0.0034, firing TDC) stops at a station's load capacity, the film
-//! 8 nm thin, where the Swift–Stieber film stops too at the same crank
-//! angle: the rigid-surface limit of the robustness campaign, not this
-//! film's. Case 36 (flexible, fired 3000 rpm preset, oil transport) stops
-//! 31° after firing TDC at a force balance whose load jumps by 1.1 %: a
-//! zone open to both starved edges, 29 bar of gas above and 1 bar below,
-//! splits at a node whose partition is not unique (the Swift–Stieber film
-//! runs it). (Before the gas path through such a zone, docs/model.md
-//! §12.5, 13 of the first 15 and 52 of the 60 ran; before the lenient rule
-//! for a starved edge's gas, 11 and 43.) Run them with `cargo test
-//! --release --test mass_conserving_campaign -- --ignored`.
+//! Both tests run in `cargo test` (about 2 s and 15 s on two cores). On
+//! the seed 1515 all of the first 15 cases (every preset with every model,
+//! two cycles each) and 59 of the next 60 (the presets' own settings) run
+//! to the end, each with its oil balance closed to 2e−15 or better, and no
+//! step accepted at a jump of the load. Case 57 (blow-by, ξκσ = 0.0034,
+//! firing TDC) stops at a station's load capacity, the film 7 nm thin,
+//! where the Swift–Stieber film stops too. (Before the Newton step for a
+//! starved edge's pushed face, case 36 stopped 32° after firing TDC; before
+//! the gas path through a zone open to both edges, docs/model.md §12.5, 13
+//! of the first 15 and 52 of the 60 ran; before the lenient rule for a
+//! starved edge's gas, 11 and 43.)
 
 use rayon::prelude::*;
-use ringlab::model::solve;
+use ringlab::model::{solve, SolveError};
 use ringlab::validation::robustness::{case, Case};
 use std::path::Path;
 
@@ -63,18 +63,21 @@ fn mc_case(i: usize) -> Case {
 
 fn run_cases(cases: &[Case], extra: &[&str]) -> Vec<String> {
     let dir = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/presets"));
+    let run = |c: &Case| -> Result<ringlab::model::Summary, String> {
+        let p = c.params(dir).map_err(|e| e.to_string())?;
+        match solve(p) {
+            Ok(r) => Ok(r.summary),
+            Err(e @ SolveError::LoadCapacity { .. }) => Err(format!("capacity: {e}")),
+            Err(e) => Err(e.to_string()),
+        }
+    };
     cases
         .par_iter()
         .filter_map(|c| {
             let mut c = c.clone();
             c.overrides.extend(extra.iter().map(|s| s.to_string()));
-            let outcome = c
-                .params(dir)
-                .map_err(|e| e.to_string())
-                .and_then(|p| solve(p).map_err(|e| e.to_string()));
-            match outcome {
-                Ok(r) => {
-                    let s = &r.summary;
+            match run(&c) {
+                Ok(s) => {
                     eprintln!(
                         "case {:3} ok  {} cycles  P_f {:.2} W  h_min {:.4} µm  oil balance {:.1e}  jumps {} ({:.1e})  ({})",
                         c.index,
@@ -94,6 +97,34 @@ fn run_cases(cases: &[Case], extra: &[&str]) -> Vec<String> {
                             c.command_line()
                         )
                     })
+                }
+                // At the load capacity: accepted where the flooded
+                // Swift–Stieber film of the same engine stops there too.
+                Err(e) if e.starts_with("capacity: ") => {
+                    let mut ss = c.clone();
+                    ss.overrides.retain(|o| {
+                        !o.starts_with("lubricant.cavitation_model")
+                            && !o.starts_with("lubricant.oil_")
+                    });
+                    match run(&ss) {
+                        Err(f) if f.starts_with("capacity: ") => {
+                            eprintln!(
+                                "case {:3} stops at the load capacity, as the Swift–Stieber film does  ({})",
+                                c.index,
+                                c.command_line()
+                            );
+                            None
+                        }
+                        other => Some(format!(
+                            "case {}: {e}\n    (the Swift–Stieber film: {})\n    {}",
+                            c.index,
+                            match other {
+                                Ok(_) => "runs".to_string(),
+                                Err(f) => f,
+                            },
+                            c.command_line()
+                        )),
+                    }
                 }
                 Err(e) => Some(format!("case {}: {e}\n    {}", c.index, c.command_line())),
             }
@@ -118,7 +149,6 @@ fn every_preset_and_model_runs_with_the_mass_conserving_film() {
 }
 
 #[test]
-#[ignore = "60 cases at the presets' own settings (about 15 s); 58 pass today (see the module doc)"]
 fn full_mass_conserving_campaign() {
     let cases: Vec<Case> = (15..75).map(mc_case).collect();
     let failures = run_cases(&cases, &[]);

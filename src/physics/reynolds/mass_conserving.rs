@@ -167,7 +167,9 @@ pub struct MassConserving {
     /// so that no partition keeps the full nodes at the zone's pressure.
     /// The gas then pushes the oil through: the zone's last node feeds the
     /// full film by pressure flow carrying its film fraction (see
-    /// `mixed_active_set`), so it cannot be emptied below θ = 0. (Restarted
+    /// `mixed_active_set`: a bilinear term, linearised by Newton's step
+    /// about the last iterate), which vanishes with θ, so that the node is
+    /// not emptied below θ = 0. (Restarted
     /// under the strict rule at every rheology iteration, the partition
     /// swapped between the two rules' solutions, and the rheology never
     /// settled.)
@@ -572,31 +574,49 @@ impl ReynoldsSolver {
                 }
                 // Under the lenient rule a zone's gas pushes its last node's
                 // oil into the full film: that face's pressure flow carries
-                // the node's film fraction, k (p_zone − p_full) θ_zone, with
-                // p_full from the last iterate (so the term is linear in θ
-                // and the node cannot be emptied below θ = 0).
+                // the node's film fraction, F = k (p_zone − p_full) θ_zone,
+                // linearised about the last iterate (p⁰_full, θ⁰_zone):
+                // F ≈ k (p_zone − p⁰_full) θ_zone − k θ⁰_zone (p_full −
+                // p⁰_full), Newton's step for the bilinear term, so that
+                // the iterate converges quadratically (lagging p_full alone
+                // contracted by only ~0.75 per iteration where the pushed
+                // pad was wide). The same face flux enters both rows.
                 let (mut km, mut kp) = (km, kp);
+                let mut p_extra = [0.0; 3];
+                let mut c_extra = 0.0;
                 if mc.lenient {
                     let zone = |j: usize| j >= 1 && j <= n - 2 && mc.cav[j] && pc[j] > p_c;
                     let full = |j: usize| j >= 1 && j <= n - 2 && !mc.cav[j];
                     let po = &self.p_old;
+                    let th0 = &mc.theta;
+                    // Face i+½, +F in row i.
                     if zone(i) && full(i + 1) && pc[i] > po[i + 1] {
                         t_coef[1] += kp * (pc[i] - po[i + 1]);
+                        p_extra[2] -= kp * th0[i];
+                        c_extra += kp * th0[i] * po[i + 1];
                         kp = 0.0;
                     } else if full(i) && zone(i + 1) && pc[i + 1] > po[i] {
+                        // F = −k (p_zone − p_full) θ_zone (towards i).
                         t_coef[2] -= kp * (pc[i + 1] - po[i]);
+                        p_extra[1] += kp * th0[i + 1];
+                        c_extra -= kp * th0[i + 1] * po[i];
                         kp = 0.0;
                     }
+                    // Face i−½, −F in row i.
                     if zone(i - 1) && full(i) && pc[i - 1] > po[i] {
                         t_coef[0] -= km * (pc[i - 1] - po[i]);
+                        p_extra[1] += km * th0[i - 1];
+                        c_extra -= km * th0[i - 1] * po[i];
                         km = 0.0;
                     } else if full(i - 1) && zone(i) && pc[i] > po[i - 1] {
                         t_coef[1] += km * (pc[i] - po[i - 1]);
+                        p_extra[0] -= km * th0[i];
+                        c_extra += km * th0[i] * po[i - 1];
                         km = 0.0;
                     }
                 }
-                let p_coef = [-km, km + kp, -kp];
-                let (mut lo, mut di, mut up, mut rhs) = (0.0, 0.0, 0.0, -th_const);
+                let p_coef = [-km + p_extra[0], km + kp + p_extra[1], -kp + p_extra[2]];
+                let (mut lo, mut di, mut up, mut rhs) = (0.0, 0.0, 0.0, -th_const - c_extra);
                 for (slot, j) in [i - 1, i, i + 1].into_iter().enumerate() {
                     let boundary = j == 0 || j == n - 1;
                     let coef = if boundary {
