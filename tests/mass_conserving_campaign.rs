@@ -25,19 +25,26 @@
 //! starved edge's pushed face, case 36 stopped 32° after firing TDC; before
 //! the gas path through a zone open to both edges, docs/model.md §12.5, 13
 //! of the first 15 and 52 of the 60 ran; before the lenient rule for a
-//! starved edge's gas, 11 and 43.)
+//! starved edge's gas, 11 and 43.) `RINGLAB_CAMPAIGN_SEED` draws another
+//! campaign.
 
 use rayon::prelude::*;
 use ringlab::model::{solve, SolveError};
 use ringlab::validation::robustness::{case, Case};
 use std::path::Path;
 
-const SEED: u64 = 1515;
+/// The campaign's seed; `RINGLAB_CAMPAIGN_SEED` draws another campaign.
+fn seed() -> u64 {
+    std::env::var("RINGLAB_CAMPAIGN_SEED")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(1515)
+}
 
 /// Case `i`: the robustness campaign's case without its distortion, with
 /// the mass-conserving film and the i-th supply variant.
 fn mc_case(i: usize) -> Case {
-    let mut c = case(SEED, i);
+    let mut c = case(seed(), i);
     c.overrides.retain(|o| !o.starts_with("liner.out_of_round"));
     c.overrides
         .push("lubricant.cavitation_model=\"mass_conserving\"".into());

@@ -29,7 +29,9 @@
 //! rigid film fails, it starts instead from the Swift–Stieber elastic
 //! film (dense Newton and load continuation, `elastic`), solved with the
 //! mass-conserving film's cavity pressure: where the film is full the two
-//! agree, so the fixed point starts next to its answer. Past what either
+//! agree, so the fixed point starts next to its answer. (So does a solve
+//! whose rigid film has no finite pressure: between rigid surfaces past
+//! its largest load, where the deflection matters most.) Past what either
 //! reaches (where the rigid-surface piezo-viscous solves inside the
 //! iteration have no finite solution) the solve reports that it did not
 //! converge
@@ -169,17 +171,35 @@ impl ReynoldsSolver {
         prob: &FilmProblem<'_>,
         mc: &mut MassConserving,
     ) -> Result<FilmSummary, FilmError> {
-        let first = self.solve_mass_conserving(prob, mc)?;
-        let (skipped, ratio) = self.refresh_film(prob)?;
-        if skipped {
-            return Ok(first);
-        }
+        // The rigid film first. Where it has no finite pressure (a film
+        // between rigid surfaces past its largest load: the loads that
+        // need the deflection most), straight to the elastic start below.
+        let mut r = Err(FilmError::NonFinite);
         let mut film = std::mem::take(&mut mc.film_m);
         film.clear();
         film.extend_from_slice(prob.h_m);
-        let mut r = Err(FilmError::NonFinite);
-        if ratio < super::elastic::DENSE_RELATIVE_DEFLECTION {
-            r = self.film_fixed_point(prob, mc, &mut film, first);
+        match self.solve_mass_conserving(prob, mc) {
+            Ok(first) => {
+                let (skipped, ratio) = match self.refresh_film(prob) {
+                    Ok(v) => v,
+                    Err(e) => {
+                        mc.film_m = film;
+                        return Err(e);
+                    }
+                };
+                if skipped {
+                    mc.film_m = film;
+                    return Ok(first);
+                }
+                if ratio < super::elastic::DENSE_RELATIVE_DEFLECTION {
+                    r = self.film_fixed_point(prob, mc, &mut film, first);
+                }
+            }
+            Err(e) if e.is_unbounded_pressure() => {}
+            Err(e) => {
+                mc.film_m = film;
+                return Err(e);
+            }
         }
         if r.is_err() {
             // Strongly coupled, or the fixed point from the rigid film
