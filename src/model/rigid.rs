@@ -14,7 +14,7 @@
 //! has settled too, so the balance and the rheology converge together.
 
 use super::balance::{solve_monotone, Root, RootFailure, LOAD_JUMP_ACCEPT};
-use super::error::SolveError;
+use super::error::{CapacitySituation, SolveError};
 use super::frame::Frame;
 use super::history::History;
 use super::params::Params;
@@ -122,9 +122,9 @@ impl RigidRing {
         let (m, piezo, p_cav, tol) = (self.rc.m_per_len, self.rc.piezo, self.rc.p_cav, self.rc.tol);
         let mut used = 0;
         // First with the lagged rheology (fast); should the bracket collapse
-        // (the lag makes the residual depend on the iteration history), again
-        // with the rheology converged at every evaluation, where the residual
-        // is a continuous function of h.
+        // or the iterations run out (the lag makes the residual depend on
+        // the iteration history), again with the rheology converged at
+        // every evaluation, where the residual is a continuous function of h.
         let mut outcome = Err(RootFailure::Evaluation(String::new()));
         for (pass, rheology_iterations) in [1usize, 0].into_iter().enumerate() {
             let start = if pass == 0 {
@@ -174,20 +174,26 @@ impl RigidRing {
                 Ok(r) => r.iterations,
                 Err(_) => 0,
             };
-            if !matches!(outcome, Err(RootFailure::Collapsed { .. })) {
+            if !matches!(
+                outcome,
+                Err(RootFailure::Collapsed { .. } | RootFailure::NotConverged { .. })
+            ) {
                 break;
             }
         }
-        // A bracket collapsed onto a jump of the film's load (two film
-        // solutions, one on either side; `LOAD_JUMP_ACCEPT`): accepted at
-        // the last evaluation, its residual recorded, if the jump is small.
+        // A bracket collapsed onto a jump of a mass-conserving film's load
+        // (two film solutions, one on either side; `LOAD_JUMP_ACCEPT`):
+        // accepted at the last evaluation, its residual recorded, if the
+        // jump is small.
         let mut jump = 0.0;
         if let (Err(RootFailure::Collapsed { h, residual }), Some((l, st))) = (&outcome, &last) {
             let scale = applied.abs().max(l.w_hydro.abs() + l.w_asperity.abs());
             let frac = residual / scale;
             // Only a jump between two finite films (not onto a trial
             // clearance with no finite film), at the state kept.
-            if residual.abs() < 0.5 * UNBOUNDED_RESIDUAL && st.clearance_m == *h {
+            let mass_conserving = conj.committed_film_fraction().is_some();
+            if mass_conserving && residual.abs() < 0.5 * UNBOUNDED_RESIDUAL && st.clearance_m == *h
+            {
                 if frac.abs() <= LOAD_JUMP_ACCEPT {
                     jump = frac;
                     outcome = Ok(Root {
@@ -201,6 +207,24 @@ impl RigidRing {
                         unbalanced: frac.abs(),
                     });
                 }
+            }
+        }
+        // Collapsed onto a clearance with no finite film: the root lies
+        // where the film's pressure has none, past its largest load.
+        if let (Err(RootFailure::Collapsed { h, residual }), Some((l, _))) = (&outcome, &last) {
+            if residual.abs() >= 0.5 * UNBOUNDED_RESIDUAL {
+                return Err(SolveError::LoadCapacity {
+                    crank_deg: ctx.crank_deg,
+                    theta_deg: 180.0,
+                    film_um: l.h_min_m.min(*h) * 1e6,
+                    unbalanced: None,
+                    situation: CapacitySituation {
+                        elastic_surfaces: conj.is_elastic(),
+                        flexible_ring: false,
+                        round_bore: true,
+                        starved: conj.oil_supply_m().is_some(),
+                    },
+                });
             }
         }
         let root = outcome.map_err(|f| match (f, last_err.take()) {

@@ -569,11 +569,18 @@ impl FlexibleRing {
         let tightest = (0..n)
             .map(|j| (j, h - (self.work.u[j] - ubar) + self.bore_gap[j]))
             .fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
-        // A bracket shrunk to 1e−9 between two finite films: the load
-        // jumps. (Shrunk only to 1e−6, the iterations spent, the load
-        // rises steeply towards a rigid-surface film's largest load:
-        // the load capacity below.)
-        let jumped = matches!(bracket, (Some(lo), Some(hi)) if hi - lo <= 1e-9 * hi);
+        // A bracket shrunk to 1e−9 between two finite mass-conserving
+        // films: the load jumps (two solutions of the discrete film). (Shrunk
+        // only to 1e−6, the iterations spent, or with Swift–Stieber films,
+        // the load rises steeply towards a rigid-surface film's largest
+        // load: the load capacity below; on a finer grid such runs stop
+        // there.)
+        let mass_conserving = self
+            .stations
+            .iter()
+            .any(|s| s.committed_film_fraction().is_some());
+        let jumped =
+            mass_conserving && matches!(bracket, (Some(lo), Some(hi)) if hi - lo <= 1e-9 * hi);
         if last_film_failure.is_none() && jumped && last_residuals.0 > self.jump_accept {
             return SolveError::LoadJump {
                 crank_deg: ctx.crank_deg,

@@ -245,8 +245,11 @@ impl ReynoldsSolver {
             let full = (c.dp.iter().fold(0.0_f64, |a, &b| a.max(b.abs())) / pscale)
                 .max(dshift.abs() / c_now);
             // Backtracking line search on the merit, keeping the film and
-            // the clearance positive. A step below the tolerance is taken
-            // whole (at round-off the merit cannot decrease any further).
+            // the clearance positive. A step below the round-off floor is
+            // taken whole: there the merit cannot decrease any further (a
+            // step of 1.6e−10, just above the tolerance, was refused for
+            // want of a decrease and failed the solve), and the test below
+            // ends the iteration once such steps stop shrinking.
             c.p_save.copy_from_slice(&self.p);
             c.h_save.copy_from_slice(&c.h);
             let shift_save = shift;
@@ -258,7 +261,7 @@ impl ReynoldsSolver {
                 shift = shift_save + t * dshift;
                 if c_given + shift > 0.0 {
                     if let Some(th) = self.eval_at(prob, c, h0s, shift, p_c, mode) {
-                        if full < NEWTON_TOL || th <= (1.0 - 1e-4 * t) * theta || th == 0.0 {
+                        if full < NEWTON_FLOOR || th <= (1.0 - 1e-4 * t) * theta || th == 0.0 {
                             break true;
                         }
                     }
