@@ -5,7 +5,12 @@
 //! Newton steps are taken while they stay inside the bracket found so far
 //! and change h by at most a factor 10; otherwise the bracket is bisected
 //! geometrically (h spans orders of magnitude), or expanded ×4 / ÷4 while
-//! only one side is known.
+//! only one side is known. Once both sides are known, the slope is at
+//! least the bracket's secant slope: a slope that understates the
+//! residual's (a mass-conserving film's dw/dh holds the rheology, about
+//! half the true stiffness of a heavily loaded piezo-viscous film) made
+//! the Newton iterates alternate about the root, the residual shrinking
+//! by only 2.5 % per step, and the iterations ran out.
 
 /// Outcome of a converged solve.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -63,6 +68,7 @@ where
     let mut lo: Option<(f64, f64)> = None;
     let mut hi: Option<(f64, f64)> = None;
     let mut h = h0.clamp(H_MIN_M, H_MAX_M);
+    let mut last_r = f64::NAN;
     for it in 1..=MAX_ITER {
         let h_eval = h;
         let (r, dr) = eval(h).map_err(RootFailure::Evaluation)?;
@@ -74,13 +80,26 @@ where
         if r.abs() <= tol {
             return Ok(Root { h, iterations: it });
         }
+        last_r = r;
         if r < 0.0 {
             lo = Some((h, r));
         } else {
             hi = Some((h, r));
         }
-        let newton = if dr > 0.0 && dr.is_finite() {
-            Some(h - r / dr)
+        // The residual rises with h: across a bracket its secant slope is
+        // positive, and no smaller than the slope near the root should the
+        // given one understate it.
+        let secant = match (lo, hi) {
+            (Some((l, rl)), Some((u, ru))) if u > l => (ru - rl) / (u - l),
+            _ => 0.0,
+        };
+        let slope = if dr.is_finite() {
+            dr.max(secant)
+        } else {
+            secant
+        };
+        let newton = if slope > 0.0 && slope.is_finite() {
+            Some(h - r / slope)
         } else {
             None
         };
@@ -119,6 +138,36 @@ where
     }
     Err(RootFailure::NotConverged {
         h,
-        residual: f64::NAN,
+        residual: last_r,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// R(h) = k (h − h*) with the slope reported as k/2 (a film's dw/dh
+    /// that holds its rheology): plain Newton maps h to 2h* − h and
+    /// alternates about the root for ever. With the bracket's secant slope
+    /// the iteration must converge to 1e−12 of the load scale in a few
+    /// steps.
+    #[test]
+    fn an_understated_slope_still_converges() {
+        let (k, root) = (9.2e10, 4.7118e-7);
+        let r = solve_monotone(4.0e-7, 1e-12 * k * root, |h| Ok((k * (h - root), 0.5 * k)))
+            .expect("converges");
+        assert!((r.h - root).abs() <= 1e-12 * root, "h = {:e}", r.h);
+        assert!(r.iterations <= 8, "{} iterations", r.iterations);
+    }
+
+    /// A residual that jumps at h* (no root) collapses the bracket there.
+    #[test]
+    fn a_jump_collapses_the_bracket() {
+        let root = 1e-6;
+        let out = solve_monotone(3e-7, 0.0, |h| Ok((if h < root { -1.0 } else { 1.0 }, 1e6)));
+        match out {
+            Err(RootFailure::Collapsed { h, .. }) => assert!((h - root).abs() < 1e-12 * root),
+            other => panic!("expected a collapsed bracket, got {other:?}"),
+        }
+    }
 }
