@@ -68,15 +68,24 @@ fn mc_case(i: usize) -> Case {
     c
 }
 
+/// Why a case stopped: its error's message, and whether it is the load
+/// capacity (`SolveError::LoadCapacity`).
+struct Stop {
+    at_capacity: bool,
+    message: String,
+}
+
 fn run_cases(cases: &[Case], extra: &[&str]) -> Vec<String> {
     let dir = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/presets"));
-    let run = |c: &Case| -> Result<ringlab::model::Summary, String> {
-        let p = c.params(dir).map_err(|e| e.to_string())?;
-        match solve(p) {
-            Ok(r) => Ok(r.summary),
-            Err(e @ SolveError::LoadCapacity { .. }) => Err(format!("capacity: {e}")),
-            Err(e) => Err(e.to_string()),
-        }
+    let run = |c: &Case| -> Result<ringlab::model::Summary, Stop> {
+        let p = c.params(dir).map_err(|e| Stop {
+            at_capacity: false,
+            message: e.to_string(),
+        })?;
+        solve(p).map(|r| r.summary).map_err(|e| Stop {
+            at_capacity: matches!(e, SolveError::LoadCapacity { .. }),
+            message: e.to_string(),
+        })
     };
     cases
         .par_iter()
@@ -107,14 +116,14 @@ fn run_cases(cases: &[Case], extra: &[&str]) -> Vec<String> {
                 }
                 // At the load capacity: accepted where the flooded
                 // Swift–Stieber film of the same engine stops there too.
-                Err(e) if e.starts_with("capacity: ") => {
+                Err(e) if e.at_capacity => {
                     let mut ss = c.clone();
                     ss.overrides.retain(|o| {
                         !o.starts_with("lubricant.cavitation_model")
                             && !o.starts_with("lubricant.oil_")
                     });
                     match run(&ss) {
-                        Err(f) if f.starts_with("capacity: ") => {
+                        Err(f) if f.at_capacity => {
                             eprintln!(
                                 "case {:3} stops at the load capacity, as the Swift–Stieber film does  ({})",
                                 c.index,
@@ -123,17 +132,23 @@ fn run_cases(cases: &[Case], extra: &[&str]) -> Vec<String> {
                             None
                         }
                         other => Some(format!(
-                            "case {}: {e}\n    (the Swift–Stieber film: {})\n    {}",
+                            "case {}: {}\n    (the Swift–Stieber film: {})\n    {}",
                             c.index,
+                            e.message,
                             match other {
                                 Ok(_) => "runs".to_string(),
-                                Err(f) => f,
+                                Err(f) => f.message,
                             },
                             c.command_line()
                         )),
                     }
                 }
-                Err(e) => Some(format!("case {}: {e}\n    {}", c.index, c.command_line())),
+                Err(e) => Some(format!(
+                    "case {}: {}\n    {}",
+                    c.index,
+                    e.message,
+                    c.command_line()
+                )),
             }
         })
         .collect()

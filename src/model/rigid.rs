@@ -181,37 +181,14 @@ impl RigidRing {
                 break;
             }
         }
-        // A bracket collapsed onto a jump of a mass-conserving film's load
-        // (two film solutions, one on either side; `LOAD_JUMP_ACCEPT`):
-        // accepted at the last evaluation, its residual recorded, if the
-        // jump is small.
+        // A bracket collapsed between two evaluations. Onto a trial
+        // clearance with no finite film: the root lies where the film's
+        // pressure has none, past its largest load. Onto a jump of a
+        // mass-conserving film's load (two film solutions, one on either
+        // side; `LOAD_JUMP_ACCEPT`): accepted at the last evaluation, its
+        // residual recorded, if the jump is small.
         let mut jump = 0.0;
         if let (Err(RootFailure::Collapsed { h, residual }), Some((l, st))) = (&outcome, &last) {
-            let scale = applied.abs().max(l.w_hydro.abs() + l.w_asperity.abs());
-            let frac = residual / scale;
-            // Only a jump between two finite films (not onto a trial
-            // clearance with no finite film), at the state kept.
-            let mass_conserving = conj.committed_film_fraction().is_some();
-            if mass_conserving && residual.abs() < 0.5 * UNBOUNDED_RESIDUAL && st.clearance_m == *h
-            {
-                if frac.abs() <= LOAD_JUMP_ACCEPT {
-                    jump = frac;
-                    outcome = Ok(Root {
-                        h: *h,
-                        iterations: used,
-                    });
-                } else {
-                    return Err(SolveError::LoadJump {
-                        crank_deg: ctx.crank_deg,
-                        film_um: l.h_min_m * 1e6,
-                        unbalanced: frac.abs(),
-                    });
-                }
-            }
-        }
-        // Collapsed onto a clearance with no finite film: the root lies
-        // where the film's pressure has none, past its largest load.
-        if let (Err(RootFailure::Collapsed { h, residual }), Some((l, _))) = (&outcome, &last) {
             if residual.abs() >= 0.5 * UNBOUNDED_RESIDUAL {
                 return Err(SolveError::LoadCapacity {
                     crank_deg: ctx.crank_deg,
@@ -224,6 +201,22 @@ impl RigidRing {
                         round_bore: true,
                         starved: conj.oil_supply_m().is_some(),
                     },
+                });
+            }
+            if conj.is_mass_conserving() && st.clearance_m == *h {
+                let scale = applied.abs().max(l.w_hydro.abs() + l.w_asperity.abs());
+                let frac = residual / scale;
+                if frac.abs() > LOAD_JUMP_ACCEPT {
+                    return Err(SolveError::LoadJump {
+                        crank_deg: ctx.crank_deg,
+                        film_um: l.h_min_m * 1e6,
+                        unbalanced: frac.abs(),
+                    });
+                }
+                jump = frac;
+                outcome = Ok(Root {
+                    h: *h,
+                    iterations: used,
                 });
             }
         }

@@ -212,6 +212,11 @@ impl Conjunction {
             .set_elastic(composite_modulus_pa, self.apex_node, Some(self.asperity));
     }
 
+    /// Whether the film is the mass-conserving one (not Swift–Stieber).
+    pub fn is_mass_conserving(&self) -> bool {
+        self.solver.mass_conserving().is_some()
+    }
+
     /// Whether the surfaces deform.
     pub fn is_elastic(&self) -> bool {
         self.solver.elastic().is_some()

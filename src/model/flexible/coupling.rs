@@ -575,10 +575,7 @@ impl FlexibleRing {
         // the load rises steeply towards a rigid-surface film's largest
         // load: the load capacity below; on a finer grid such runs stop
         // there.)
-        let mass_conserving = self
-            .stations
-            .iter()
-            .any(|s| s.committed_film_fraction().is_some());
+        let mass_conserving = self.stations.iter().any(|s| s.is_mass_conserving());
         let jumped =
             mass_conserving && matches!(bracket, (Some(lo), Some(hi)) if hi - lo <= 1e-9 * hi);
         if last_film_failure.is_none() && jumped && last_residuals.0 > self.jump_accept {

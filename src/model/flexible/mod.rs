@@ -392,11 +392,7 @@ impl FlexibleRing {
         let mut last_err = first;
         let mut parts = 2;
         while parts <= MAX_SUBSTEPS {
-            self.state.clone_from(&start_state);
-            for (s, theta) in self.stations.iter_mut().zip(&start_films) {
-                s.set_committed_film_fraction(theta);
-            }
-            self.history = start_history;
+            self.restore_step_start(&start_state, &start_films, start_history);
             let mut iterations = 0;
             let mut outcome = Ok(());
             for k in 1..=parts {
@@ -425,11 +421,7 @@ impl FlexibleRing {
             parts *= 2;
         }
         if met_jump {
-            self.state.clone_from(&start_state);
-            for (s, theta) in self.stations.iter_mut().zip(&start_films) {
-                s.set_committed_film_fraction(theta);
-            }
-            self.history = start_history;
+            self.restore_step_start(&start_state, &start_films, start_history);
             self.jump_accept = LOAD_JUMP_ACCEPT;
             let outcome = self.step_once(ctx, bc, frame);
             self.jump_accept = JUMP_TOL;
@@ -443,12 +435,19 @@ impl FlexibleRing {
                 Err(e) => return Err(e),
             }
         }
-        self.state = start_state;
-        for (s, theta) in self.stations.iter_mut().zip(&start_films) {
+        self.restore_step_start(&start_state, &start_films, start_history);
+        Err(last_err)
+    }
+
+    /// Puts the ring, its clearance history and the mass-conserving films
+    /// back where they stood at the start of the step (for a retry, or
+    /// after a step that failed).
+    fn restore_step_start(&mut self, state: &ModalState, films: &[Vec<f64>], history: History) {
+        self.state.clone_from(state);
+        for (s, theta) in self.stations.iter_mut().zip(films) {
             s.set_committed_film_fraction(theta);
         }
-        self.history = start_history;
-        Err(last_err)
+        self.history = history;
     }
 
     /// The engine state a fraction `t` of the way from the previous step to

@@ -174,31 +174,24 @@ impl ReynoldsSolver {
         // The rigid film first. Where it has no finite pressure (a film
         // between rigid surfaces past its largest load: the loads that
         // need the deflection most), straight to the elastic start below.
-        let mut r = Err(FilmError::NonFinite);
+        let rigid = match self.solve_mass_conserving(prob, mc) {
+            Ok(first) => {
+                let (skipped, ratio) = self.refresh_film(prob)?;
+                if skipped {
+                    return Ok(first);
+                }
+                Some((first, ratio))
+            }
+            Err(e) if e.is_unbounded_pressure() => None,
+            Err(e) => return Err(e),
+        };
         let mut film = std::mem::take(&mut mc.film_m);
         film.clear();
         film.extend_from_slice(prob.h_m);
-        match self.solve_mass_conserving(prob, mc) {
-            Ok(first) => {
-                let (skipped, ratio) = match self.refresh_film(prob) {
-                    Ok(v) => v,
-                    Err(e) => {
-                        mc.film_m = film;
-                        return Err(e);
-                    }
-                };
-                if skipped {
-                    mc.film_m = film;
-                    return Ok(first);
-                }
-                if ratio < super::elastic::DENSE_RELATIVE_DEFLECTION {
-                    r = self.film_fixed_point(prob, mc, &mut film, first);
-                }
-            }
-            Err(e) if e.is_unbounded_pressure() => {}
-            Err(e) => {
-                mc.film_m = film;
-                return Err(e);
+        let mut r = Err(FilmError::NonFinite);
+        if let Some((first, ratio)) = rigid {
+            if ratio < super::elastic::DENSE_RELATIVE_DEFLECTION {
+                r = self.film_fixed_point(prob, mc, &mut film, first);
             }
         }
         if r.is_err() {
