@@ -104,15 +104,16 @@ fn load_beyond_the_rigid_limit_is_carried() {
     );
     assert!(p.iter().all(|v| v.is_finite()));
     assert!((film.load_n_per_m / TARGET - 1.0).abs() < 1e-9);
-    // The loaded film stands on the branch where the load grows with the
-    // clearance (the deformed contact widens, and its squeeze film stands
-    // thicker): at a fixed squeeze-rate law the load is not a monotone
-    // function of the clearance, which a clearance-driven force balance
-    // must know (see `load_and_clearance_formulations_agree`).
+    // The clearance is the rigid-body approach (docs/model.md §12.3): the
+    // load falls as it grows, also on this heavily loaded, squeezed film,
+    // so a clearance-driven force balance can use it. (With the smallest
+    // film as the clearance, this film stood on a branch where the load
+    // grew with the clearance.)
+    assert!(film.dload_dshift < 0.0, "dw/dc {}", film.dload_dshift);
     println!("dw/dc of the loaded film: {:.3e} N/m²", film.dload_dshift);
 }
 
-/// On the branch joined to the lightly loaded film (dw/dc < 0), the film
+/// Where the load falls with the clearance (dw/dc < 0), the film
 /// at a prescribed load and the film at the clearance that load gives are
 /// the same solution: the load comes back to 1e−6 (the Newton tolerance
 /// of the pressure, 1e−10 of its scale, times the load's sensitivity).

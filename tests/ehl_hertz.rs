@@ -94,6 +94,27 @@ fn slow_heavy_contact_is_hertzian() {
     // Hertz pressure on a first-order node set) cost a few tenths of a per
     // cent here.
     assert!(ea.abs() < 0.05 && ep.abs() < 0.05, "{ea} {ep}");
-    // The clearance is a film of nanometres, well below the approach.
-    assert!(c > 0.0 && c < 0.01 * a_h * a_h / (2.0 * r));
+    // The clearance is the rigid-body approach (the bodies pressed into
+    // each other, c < 0). The film is nanometres thin, so the deflection at
+    // the centre closes it: c ≈ −δ(0). For the Hertz pressure the half-space
+    // approach relative to the datum at distance L (the face width) is
+    // δ(0) = (2 w'/(π E')) (ln(2L/a) + ½) (Johnson §2.2 with
+    // ∫ √(1 − t²) ln|t| dt = −(π/2)(ln 2 + ½) over [−1, 1]); within 2 %
+    // (the pressure's own 5 % tolerance enters δ(0) diluted by the log).
+    let h_min = s
+        .deformed_film_m()
+        .expect("elastic")
+        .iter()
+        .copied()
+        .fold(f64::INFINITY, f64::min);
+    let l = x[n - 1] - x[0];
+    let approach = 2.0 * w / (PI * E) * ((2.0 * l / a_h).ln() + 0.5);
+    let ec = (h_min - c) / approach - 1.0;
+    println!(
+        "approach −c {:.5e} m vs Hertz {approach:.5e} m ({:+.2} %), film {h_min:.3e} m",
+        -c,
+        100.0 * ec
+    );
+    assert!(c < 0.0 && h_min < 0.01 * approach);
+    assert!(ec.abs() < 0.02, "{ec}");
 }

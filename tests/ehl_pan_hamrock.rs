@@ -116,7 +116,7 @@ fn min_film(w_dim: f64, u_dim: f64, n: usize) -> (f64, f64) {
         rheology_iterations: 0,
     };
     let width = x[n - 1] - x[0];
-    let (film, c) = s
+    let (film, _approach) = s
         .solve_at_load(&prob, w + PA * width)
         .expect("load-prescribed EHL film");
     assert!(s.pressure_pa().iter().all(|p| p.is_finite()));
@@ -127,11 +127,7 @@ fn min_film(w_dim: f64, u_dim: f64, n: usize) -> (f64, f64) {
         .iter()
         .copied()
         .fold(f64::INFINITY, f64::min);
-    assert!(
-        (h_min / c - 1.0).abs() < 1e-9,
-        "the clearance is the smallest film"
-    );
-    (c, fit)
+    (h_min, fit)
 }
 
 #[test]

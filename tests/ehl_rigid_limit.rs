@@ -105,10 +105,12 @@ fn stiff_surfaces_are_the_rigid_solver_bitwise() {
 }
 
 /// With the steel modulus the same states do deform (the test above is not
-/// vacuous), and the deformed film keeps its smallest value equal to the
-/// clearance.
+/// vacuous). The clearance is the rigid-body approach: the film pressure
+/// only pushes the surfaces apart (δ ≥ 0, §12.3 with the datum at one face
+/// width), so the deformed film is nowhere thinner than the rigid-body
+/// film c + h_s, and its smallest value is the reported one.
 #[test]
-fn steel_surfaces_deform_and_keep_the_clearance() {
+fn steel_surfaces_deform_and_open_the_film() {
     let e = AsperityModel::composite_modulus(203e9, 0.3, 203e9, 0.3);
     let elastic = run(conj().with_elastic_modulus(Some(e)));
     let deformed = elastic
@@ -117,13 +119,12 @@ fn steel_surfaces_deform_and_keep_the_clearance() {
         .count();
     println!("{deformed} of {} states deform", elastic.len());
     assert!(deformed >= 5);
+    let profile = conj().profile_m().to_vec();
     for ((l, _, h), st) in elastic.iter().zip(states()) {
         let h_min = h.iter().copied().fold(f64::INFINITY, f64::min);
         assert_eq!(l.h_min_m, h_min);
-        assert!(
-            (h_min - st.clearance_m).abs() <= 1e-12 * st.clearance_m,
-            "h_min {h_min} vs c {}",
-            st.clearance_m
-        );
+        for (hi, hs) in h.iter().zip(&profile) {
+            assert!(*hi >= hs + st.clearance_m, "film {hi} below c + h_s");
+        }
     }
 }

@@ -87,7 +87,7 @@ fn check(label: &str, c: f64, u: f64, c0: f64, v0: f64, dense: bool) {
 
 #[test]
 fn load_slopes_match_finite_differences_weak_coupling() {
-    check("weak (Picard)", 7e-7, 10.0, 7e-7, -3e-4, false);
+    check("weak (Picard)", 8e-7, 3.0, 8e-7, -1e-4, false);
 }
 
 #[test]

@@ -107,6 +107,17 @@ impl History {
     /// equal).
     pub fn predict(&self) -> Option<f64> {
         match (self.h1, self.h2) {
+            (Some(h1), Some(h2)) if h1 <= 0.0 || h2 <= 0.0 || self.h3.is_some_and(|h| h <= 0.0) => {
+                // A clearance that is not positive (the rigid-body approach
+                // of elastic surfaces): quadratic extrapolation in h itself,
+                // limited to twice the last change.
+                let guess = match self.h3 {
+                    Some(h3) => 3.0 * h1 - 3.0 * h2 + h3,
+                    None => 2.0 * h1 - h2,
+                };
+                let span = 2.0 * (h1 - h2).abs();
+                Some(guess.clamp(h1 - span, h1 + span))
+            }
             (Some(h1), Some(h2)) => {
                 // Quadratic extrapolation in log h (the clearance varies over
                 // decades near the reversals), limited to a factor 2.
@@ -147,5 +158,18 @@ mod tests {
         assert!((r.a - 1.5 / 0.1).abs() < 1e-12);
         assert!((r.b - (-4.0 * 1.5 + 1.0) / 0.2).abs() < 1e-12);
         assert!((r.c - 100.0).abs() < 1e-9 && (r.d - (-3.0 + 1.0) * 100.0).abs() < 1e-9);
+    }
+
+    /// A history through zero (the rigid-body approach of elastic surfaces
+    /// may be negative) extrapolates in h itself: a straight line exactly,
+    /// and never the logarithm of a negative clearance.
+    #[test]
+    fn a_clearance_through_zero_extrapolates_linearly() {
+        let mut h = History::default();
+        for v in [2e-8, 0.5e-8, -1e-8] {
+            h.push(v, 1e-4);
+        }
+        let next = h.predict().expect("a guess");
+        assert!((next - (-2.5e-8)).abs() < 1e-20, "{next}");
     }
 }

@@ -1,6 +1,7 @@
 //! The cycle solver: parameters, the three ring models and the resumable
 //! stepper that drives them over the engine cycle.
 
+pub mod approach;
 pub mod balance;
 pub mod bench_case;
 pub mod conform;

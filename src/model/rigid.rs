@@ -121,6 +121,11 @@ impl RigidRing {
         let conj = &mut self.conj;
         let (m, piezo, p_cav, tol) = (self.rc.m_per_len, self.rc.piezo, self.rc.p_cav, self.rc.tol);
         let mut used = 0;
+        // With elastic surfaces the clearance is the rigid-body approach,
+        // which may be negative: the balance (a multiplicative search)
+        // works on h + H (`approach::approach_per_load_m`, here with the
+        // load spread evenly round the bore).
+        let he = self.rc.approach_per_load * applied.abs();
         // First with the lagged rheology (fast); should the bracket collapse
         // or the iterations run out (the lag makes the residual depend on
         // the iteration history), again with the rheology converged at
@@ -132,7 +137,8 @@ impl RigidRing {
             } else {
                 last.as_ref().map_or(h0, |(_, s)| s.clearance_m)
             };
-            outcome = solve_monotone(start, 0.0, |h| {
+            outcome = solve_monotone(start + he, 0.0, |h_shifted| {
+                let h = h_shifted - he;
                 let st = StationState {
                     clearance_m: h,
                     squeeze_m_s: rates.velocity(h),
@@ -193,7 +199,7 @@ impl RigidRing {
                 return Err(SolveError::LoadCapacity {
                     crank_deg: ctx.crank_deg,
                     theta_deg: 180.0,
-                    film_um: l.h_min_m.min(*h) * 1e6,
+                    film_um: l.h_min_m.min(*h - he) * 1e6,
                     unbalanced: None,
                     situation: CapacitySituation {
                         elastic_surfaces: conj.is_elastic(),
@@ -203,7 +209,7 @@ impl RigidRing {
                     },
                 });
             }
-            if conj.is_mass_conserving() && st.clearance_m == *h {
+            if conj.is_mass_conserving() && st.clearance_m == *h - he {
                 let scale = applied.abs().max(l.w_hydro.abs() + l.w_asperity.abs());
                 let frac = residual / scale;
                 if frac.abs() > LOAD_JUMP_ACCEPT {
@@ -218,6 +224,7 @@ impl RigidRing {
                     h: *h,
                     iterations: used,
                 });
+                // (h is shifted by H like every root of the search.)
             }
         }
         let root = outcome.map_err(|f| match (f, last_err.take()) {
@@ -227,11 +234,11 @@ impl RigidRing {
             },
             (f, _) => SolveError::Balance {
                 crank_deg: ctx.crank_deg,
-                reason: describe(&f),
+                reason: describe(&unshifted(f, he)),
             },
         })?;
         let root = Root {
-            h: root.h,
+            h: root.h - he,
             iterations: root.iterations.max(used),
         };
         let (mut loads, st) = last.ok_or(SolveError::Balance {
@@ -260,6 +267,33 @@ impl RigidRing {
         frame.balance_iterations = root.iterations;
         frame.load_jump_fraction = jump;
         Ok(loads)
+    }
+}
+
+/// The failure with its clearances back in the model's terms (the search
+/// ran on h + H, elastic surfaces).
+fn unshifted(f: RootFailure, he: f64) -> RootFailure {
+    match f {
+        RootFailure::NoBracket {
+            h_lo,
+            h_hi,
+            r_lo,
+            r_hi,
+        } => RootFailure::NoBracket {
+            h_lo: h_lo - he,
+            h_hi: h_hi - he,
+            r_lo,
+            r_hi,
+        },
+        RootFailure::NotConverged { h, residual } => RootFailure::NotConverged {
+            h: h - he,
+            residual,
+        },
+        RootFailure::Collapsed { h, residual } => RootFailure::Collapsed {
+            h: h - he,
+            residual,
+        },
+        other => other,
     }
 }
 

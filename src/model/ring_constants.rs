@@ -22,6 +22,10 @@ pub struct RingConstants {
     pub sigma: f64,
     /// Bore circumference πB (m): whole-ring values are per-length × this.
     pub circ: f64,
+    /// The force balance's rigid-body approach allowance per unit line
+    /// load (m per N/m; [`super::approach::approach_per_load_m`], 0 for
+    /// rigid surfaces).
+    pub approach_per_load: f64,
 }
 
 impl RingConstants {
@@ -36,6 +40,10 @@ impl RingConstants {
             tol: p.numerics.balance_tol,
             sigma: p.sigma_m,
             circ: p.circumference_m(),
+            approach_per_load: super::approach::approach_per_load_m(
+                p.film_elastic_modulus_pa(),
+                p.numerics.nodes_x,
+            ),
         }
     }
 

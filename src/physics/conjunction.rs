@@ -5,11 +5,12 @@
 //! Film shape (docs/model.md §3): h(x) = h_s(x) + c, where the clearance
 //! c = h_m + Δ(θ) is the station's local minimum clearance of the profile.
 //! With elastic surfaces ([`Conjunction::with_elastic_modulus`]) the film
-//! also carries the local deflection δ(x) of ring face and liner (see
-//! `reynolds::elastic`), with its additive constant taken into c so that c
-//! stays the smallest film (the apex film of the rigid profile): the loads,
-//! the smallest film and the friction are those of the deformed film, and
-//! the asperity load is taken at the deformed film.
+//! also carries the local deflection δ(x) ≥ 0 of ring face and liner (see
+//! `physics::elastic_film` and `reynolds::elastic`): h = c + h_s + δ, and c
+//! is then the rigid-body approach of ring and liner, which may be negative
+//! (the bodies pressed into each other); the loads, the smallest film and
+//! the friction are those of the deformed film, and the asperity load is
+//! taken at the deformed film.
 //!
 //! Friction on the ring along x (seed eqs. 11–16):
 //!

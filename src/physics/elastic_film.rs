@@ -2,32 +2,39 @@
 //! (plane strain of two elastic half-spaces): the influence matrix.
 //!
 //! ```text
-//! δ(x) = −(2/(π E')) ∫ q(s) ln|x − s| ds  + const,    1/E' = (1 − ν1²)/E1 + (1 − ν2²)/E2
+//! δ(x) = −(2/(π E')) ∫ q(s) ln(|x − s|/L) ds,    1/E' = (1 − ν1²)/E1 + (1 − ν2²)/E2
 //! ```
 //!
 //! (Johnson, *Contact Mechanics*, 1985, §2.2: the surface displacement of a
 //! half-space under a normal line loading; the two bodies' displacements
-//! add, hence the composite modulus.) Only δ(x) − δ(x_apex) reaches the
-//! film: the constant, which depends on how far away the displacement is
-//! measured, is taken into the clearance.
+//! add, hence the composite modulus.) In plane strain the displacement of a
+//! surface point is defined only relative to a datum: δ here is the
+//! approach of the surface to the points at a distance L (the face width)
+//! from the load, which move with the bodies. With δ ≥ 0 the film is
+//! h = c + h_s + δ, where c is the *rigid-body approach* of ring and liner
+//! (it may be negative: the bodies pressed into each other) — so a thinner
+//! c always means a larger load, and the film carries any load. Another
+//! datum L' would shift c by (2W/(πE')) ln(L'/L) for a load W: the face
+//! width is the natural one, as the ring's body is no half-space beyond
+//! it (its radial thickness is of that order).
 //!
 //! # Discretisation
 //!
 //! The pressure q is piecewise linear between the (non-uniform) nodes x_j,
 //! q(s) = Σ_j q_j φ_j(s) with hat functions φ_j, and the kernel is
-//! integrated exactly over each element: with u = (s − x)/L (L the face
-//! width, which only fixes the additive constant),
+//! integrated exactly over each element: with u = (s − x)/L,
 //!
 //! ```text
 //! ∫ ln|u| du = u ln|u| − u,     ∫ u ln|u| du = (u²/2) ln|u| − u²/4,
 //! D_ij = ∫ φ_j(s) ln(|x_i − s|/L) ds,
-//! δ_i − δ_a = (1/E') Σ_j G_ij q_j,    G_ij = (2/π) (D_aj − D_ij)
+//! δ_i = (1/E') Σ_j G_ij q_j,    G_ij = −(2/π) D_ij ≥ 0
 //! ```
 //!
 //! so that a piecewise-linear pressure (and in particular a uniform one)
 //! produces its exact deflection at the nodes, and a smooth pressure has a
-//! second-order error. G (metres) depends only on the grid and the apex
-//! node a; it is built once per grid (O(n²)).
+//! second-order error. G (metres) depends only on the grid; it is built
+//! once per grid (O(n²)). The deflection relative to the apex node,
+//! δ_i − δ_apex, is also offered ([`ElasticFilm::deflection_into`]).
 
 use super::asperity::PreparedAsperity;
 use faer::linalg::matmul::matmul;
@@ -40,7 +47,7 @@ pub struct ElasticFilm {
     apex: usize,
     width_m: f64,
     modulus_pa: f64,
-    /// G, row-major n × n (m); row `apex` is zero.
+    /// G, row-major n × n (m): the absolute (datum-L) deflection.
     g: Vec<f64>,
     /// Asperity contact whose pressure also deforms the surfaces.
     asperity: Option<PreparedAsperity>,
@@ -65,9 +72,9 @@ fn f1(u: f64) -> f64 {
 }
 
 impl ElasticFilm {
-    /// The influence matrix on the strictly increasing `nodes_m` (m), the
-    /// deflection measured from node `apex_node` (where the film equals the
-    /// clearance), composite modulus `composite_modulus_pa` (Pa, > 0).
+    /// The influence matrix on the strictly increasing `nodes_m` (m), with
+    /// `apex_node` the profile's apex (for the apex-relative deflection),
+    /// composite modulus `composite_modulus_pa` (Pa, > 0).
     /// `asperity`: the Greenwood–Tripp contact whose pressure, at the local
     /// deformed film, is added to the film pressure that deforms the
     /// surfaces (None: film pressure only).
@@ -98,16 +105,8 @@ impl ElasticFilm {
                 row[j + 1] += width * (i1 / du);
             }
         }
-        let mut g = vec![0.0; n * n];
         let two_pi = 2.0 / std::f64::consts::PI;
-        for i in 0..n {
-            if i == apex {
-                continue;
-            }
-            for j in 0..n {
-                g[i * n + j] = two_pi * (d[apex * n + j] - d[i * n + j]);
-            }
-        }
+        let g: Vec<f64> = d.iter().map(|v| -two_pi * v).collect();
         Self {
             n,
             apex,
@@ -128,7 +127,7 @@ impl ElasticFilm {
         self.n == 0
     }
 
-    /// The node from which the deflection is measured.
+    /// The profile's apex node (the reference of [`Self::deflection_into`]).
     pub fn apex_node(&self) -> usize {
         self.apex
     }
@@ -143,15 +142,23 @@ impl ElasticFilm {
         self.asperity.as_ref()
     }
 
-    /// Row i of G (m): δ_i − δ_apex = (1/E') Σ_j G_ij q_j.
+    /// Row i of G (m): δ_i = (1/E') Σ_j G_ij q_j.
     #[inline]
     pub fn row(&self, i: usize) -> &[f64] {
         &self.g[i * self.n..(i + 1) * self.n]
     }
 
     /// δ_i − δ_apex (m) at every node for the nodal pressure `q_pa` (Pa),
-    /// written into `out`.
+    /// written into `out`: the change of the film's shape.
     pub fn deflection_into(&self, q_pa: &[f64], out: &mut [f64]) {
+        self.absolute_deflection_into(q_pa, out);
+        let a = out[self.apex];
+        out[..self.n].iter_mut().for_each(|v| *v -= a);
+    }
+
+    /// δ_i (m), the approach to the datum at distance L, at every node for
+    /// the nodal pressure `q_pa` (Pa), written into `out`.
+    pub fn absolute_deflection_into(&self, q_pa: &[f64], out: &mut [f64]) {
         self.apply(q_pa, 0, self.n - 1, 1.0 / self.modulus_pa, out);
     }
 
@@ -161,15 +168,14 @@ impl ElasticFilm {
         apply_rows(&self.g, self.n, q, lo, hi, scale, out);
     }
 
-    /// An upper bound (m) of max_x δ − min_x δ over the face for any
-    /// pressure q ≥ 0 with ∫ q dx = `load_n_per_m` and max q = `q_max_pa`:
-    /// the deflection is largest where q is concentrated,
-    /// −∫ q ln|x − s| ds ≤ W (1 − ln(ℓ/2)) with ℓ = W/q_max (all of q in a
-    /// block of width ℓ centred on x), and smallest no lower than −W ln L
-    /// (|x − s| ≤ L), so
+    /// An upper bound (m) of max_x δ over the face (so also of
+    /// max δ − min δ, as δ ≥ 0) for any pressure q ≥ 0 with ∫ q dx =
+    /// `load_n_per_m` and max q = `q_max_pa`: the deflection is largest
+    /// where q is concentrated, −∫ q ln(|x − s|/L) ds ≤ W (1 + ln(2L/ℓ))
+    /// with ℓ = W/q_max (all of q in a block of width ℓ centred on x), so
     ///
     /// ```text
-    /// max δ − min δ ≤ (2 W/(π E')) (1 + ln(2 L/ℓ)).
+    /// max δ ≤ (2 W/(π E')) (1 + ln(2 L/ℓ)).
     /// ```
     ///
     /// The same holds for the discrete deflection of the nodal values (the

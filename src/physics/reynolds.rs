@@ -183,6 +183,12 @@ pub struct ReynoldsSolver {
     k_left: Vec<f64>,
     k_right: Vec<f64>,
     rhoh_half: Vec<f64>,
+    /// The Couette (wedge) mass flux per unit speed at each face,
+    /// (ρh)_f = (1 − w) ρ̄ h̄ + w (ρh)_up(f) (see `assemble`).
+    couette_half: Vec<f64>,
+    /// Its upwind weight w ∈ [0, 1]: the elastic coupling's compliance
+    /// blend (`Coupling::wedge_weight`), 0 for rigid surfaces.
+    wedge_upwind: f64,
     rhs: Vec<f64>,
     lower: Vec<f64>,
     diag: Vec<f64>,
@@ -287,6 +293,8 @@ impl ReynoldsSolver {
             k_left: vec![0.0; n - 1],
             k_right: vec![0.0; n - 1],
             rhoh_half: vec![0.0; n - 1],
+            couette_half: vec![0.0; n - 1],
+            wedge_upwind: 0.0,
             rhs: vec![0.0; n],
             lower: vec![0.0; n],
             diag: vec![0.0; n],
@@ -454,7 +462,7 @@ impl ReynoldsSolver {
         load_n_per_m: f64,
     ) -> Result<(FilmSummary, f64), FilmError> {
         for (node, &h) in prob.h_m.iter().enumerate().take(self.n) {
-            if !(h > 0.0 && h.is_finite()) {
+            if !h.is_finite() {
                 return Err(FilmError::NonPositiveFilm { node, h_m: h });
             }
         }
@@ -468,6 +476,7 @@ impl ReynoldsSolver {
 
     /// Solves the film problem; the pressure field stays in the solver.
     pub fn solve(&mut self, prob: &FilmProblem<'_>) -> Result<FilmSummary, FilmError> {
+        self.wedge_upwind = 0.0;
         if let Some(mut mc) = self.mass_conserving.take() {
             self.p[0] = prob.p_top_pa;
             self.p[self.n - 1] = prob.p_bot_pa;
@@ -525,10 +534,12 @@ impl ReynoldsSolver {
     }
 
     /// A film positive and finite at every node, or the first node where
-    /// it is not.
+    /// it is not. With elastic surfaces the rigid-body film only needs to
+    /// be finite: where it is not positive the deflection keeps it open.
     fn check_film(&self, h: &[f64]) -> Result<(), FilmError> {
+        let elastic = self.elastic.is_some();
         for (node, &v) in h.iter().enumerate().take(self.n) {
-            if !(v > 0.0 && v.is_finite()) {
+            if !((v > 0.0 || elastic) && v.is_finite()) {
                 return Err(FilmError::NonPositiveFilm { node, h_m: v });
             }
         }

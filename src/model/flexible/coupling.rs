@@ -107,7 +107,8 @@ impl FlexibleRing {
                         // pressure is a film closed beyond the one that
                         // carries the load (the piezo-viscous pole): this
                         // smallest clearance is below the root.
-                        let offset = offset_of(&self.bore_gap, &self.work.u, ubar);
+                        let offset =
+                            offset_of(&self.bore_gap, &self.work.u, ubar) + self.approach_m;
                         let c_fail = (h + offset).max(CLEARANCE_FLOOR_M);
                         if bracket.0.is_none_or(|lo| c_fail > lo) {
                             bracket.0 = Some(c_fail);
@@ -149,8 +150,10 @@ impl FlexibleRing {
             let scale = self.total_len * applied.abs().max(total / self.total_len);
             let dh = if dr > 0.0 { -r / dr } else { 0.0 };
             // Keep the smallest clearance positive: it may shrink at most 5×
-            // (or grow 5×) in one iteration.
-            let offset = offset_of(&self.bore_gap, &self.work.u, ubar);
+            // (or grow 5×) in one iteration. With elastic surfaces the
+            // measure is c_min + H (the clearance is the rigid-body
+            // approach, which may be negative: `approach::approach_per_load_m`).
+            let offset = offset_of(&self.bore_gap, &self.work.u, ubar) + self.approach_m;
             let c_min = (h + offset).max(CLEARANCE_FLOOR_M);
             // Only an evaluation with converged rheology bounds the root: a
             // lagged piezo-viscous update can overshoot the load by orders
@@ -201,7 +204,7 @@ impl FlexibleRing {
                 .zip(&self.work.u)
                 .map(|(a, b)| ((a - ubar_new) - (b - ubar)).abs())
                 .fold(0.0, f64::max);
-            let du_rel = du / dmax.max(0.01 * h);
+            let du_rel = du / dmax.max(0.01 * h.abs()).max(1e-15);
             du_prev = du_rel;
             let dl_rel = ((total - prev_total) / total).abs();
             // The joint iteration converges linearly; the global balance is
@@ -242,8 +245,9 @@ impl FlexibleRing {
             let ubar_cur = ubar;
             let mut alpha: f64 = damp * relax;
             for j in 0..n {
-                let c_now = h - (self.work.u[j] - ubar_cur) + self.bore_gap[j];
-                let c_next = h_new - (self.work.u_new[j] - ubar_new) + self.bore_gap[j];
+                let c_now = h - (self.work.u[j] - ubar_cur) + self.bore_gap[j] + self.approach_m;
+                let c_next =
+                    h_new - (self.work.u_new[j] - ubar_new) + self.bore_gap[j] + self.approach_m;
                 if c_next < 0.2 * c_now {
                     alpha = alpha.min(0.8 * c_now / (c_now - c_next));
                 }
@@ -293,6 +297,9 @@ impl FlexibleRing {
         let applied = self
             .rc
             .applied_n_per_m(ctx.elastic_pressure_pa, bc.p_back_pa);
+        // The whole ring's load on the station with the shortest arc.
+        let min_trib = self.trib.iter().copied().fold(f64::INFINITY, f64::min);
+        self.approach_m = self.rc.approach_per_load * applied.abs() * self.total_len / min_trib;
         let mut h = self.history.predict().unwrap_or(START_CLEARANCE_M);
         self.modal
             .radial_displacement_into(&self.state, &mut self.work.u_old)
@@ -349,7 +356,8 @@ impl FlexibleRing {
         let udotbar = self.mean(&self.work.udot);
         self.work.states.clear();
         for j in 0..n {
-            let c = (h - (self.work.u[j] - ubar) + self.bore_gap[j]).max(CLEARANCE_FLOOR_M);
+            let c = (h - (self.work.u[j] - ubar) + self.bore_gap[j])
+                .max(CLEARANCE_FLOOR_M - self.approach_m);
             self.work.states.push(StationState {
                 clearance_m: c,
                 squeeze_m_s: rates.velocity(h) - (self.work.udot[j] - udotbar) + self.bore_rate[j],
@@ -586,7 +594,14 @@ impl FlexibleRing {
             };
         }
         if last_film_failure.is_some() || (collapsed && last_residuals.0 > self.jump_accept) {
-            let (j_tight, c_tight) = tightest;
+            let (j_tight, mut c_tight) = tightest;
+            // With elastic surfaces the clearance is the rigid-body approach
+            // (it may be negative): report the station's deformed film.
+            if self.approach_m > 0.0 {
+                if let Some(l) = self.work.loads.get(j_tight).filter(|l| l.h_min_m > 0.0) {
+                    c_tight = l.h_min_m;
+                }
+            }
             return SolveError::LoadCapacity {
                 crank_deg: ctx.crank_deg,
                 theta_deg: self.theta[j_tight].to_degrees(),

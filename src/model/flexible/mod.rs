@@ -162,6 +162,9 @@ pub struct FlexibleRing {
     jump_accept: f64,
     /// Scratch space of the coupled step.
     work: Workspace,
+    /// The step's rigid-body approach allowance H (m,
+    /// [`super::approach::approach_per_load_m`]; 0 for rigid surfaces).
+    approach_m: f64,
 }
 
 impl FlexibleRing {
@@ -216,6 +219,7 @@ impl FlexibleRing {
             k_cap: FOUNDATION_CAP_MODULI * p.asperity_model().composite_modulus_pa,
             jump_accept: JUMP_TOL,
             work,
+            approach_m: 0.0,
         };
         ring.set_position(
             0.0,

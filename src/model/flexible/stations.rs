@@ -54,8 +54,10 @@ pub(super) fn group_same_states(states: &[StationState], dt_s: f64, rep: &mut [u
             .filter(|&k| rep[k] == k)
             .find(|&k| {
                 let sk = &states[k];
-                let c = sk.clearance_m;
-                (sj.clearance_m - c).abs() <= SAME_STATE_TOL * c
+                // |c|: with elastic surfaces the clearance (the rigid-body
+                // approach) may be negative.
+                let c = sk.clearance_m.abs();
+                (sj.clearance_m - sk.clearance_m).abs() <= SAME_STATE_TOL * c
                     && (sj.squeeze_m_s - sk.squeeze_m_s).abs() <= SAME_STATE_TOL * c / dt_s
             })
             .unwrap_or(j);

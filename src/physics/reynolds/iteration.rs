@@ -57,6 +57,7 @@ impl ReynoldsSolver {
                     converge_here = true;
                 }
             }
+            self.wedge_upwind = el.as_deref().map_or(0.0, |c| c.wedge_weight());
             let h: &[f64] = match el.as_deref() {
                 Some(c) => &c.h,
                 None => prob.h_m,
@@ -202,7 +203,28 @@ impl ReynoldsSolver {
     /// pressure: the Newton step of the nonlinear (piezo-viscous,
     /// compressible) equations when `newton`, else the Picard step with the
     /// rheology frozen (`J = L`).
+    ///
+    /// The wedge term's face flux is
+    ///
+    /// ```text
+    /// (ρh)_f = (1 − w) ρ̄_f h̄_f + w (ρh)_up(f),
+    /// ```
+    ///
+    /// up(f) the node the liner's velocity comes from and w the elastic
+    /// coupling's compliance blend (`wedge_upwind`): for rigid surfaces
+    /// (w = 0) the central, second-order flux of the seed's solver,
+    /// exactly; on deforming surfaces first-order upwind. In a heavily
+    /// loaded EHL contact the Poiseuille flow vanishes and the equation
+    /// reduces to d(ρh)/dx = 0 there; with ρ and h depending on the pressure
+    /// (δ), central differences would couple each node only to its
+    /// neighbours' neighbours (odd–even decoupling: the coupled Newton
+    /// iteration stalls), which the upwind flux removes (Venner & Lubrecht,
+    /// *Multilevel Methods in Lubrication*, 2000, §5.3). Upwinding the whole
+    /// film, not only its deflection, keeps the flux's truncation error
+    /// O(Δx h′), small in the contact, where the film is nearly flat and
+    /// the deflection steep.
     pub(super) fn assemble(&mut self, prob: &FilmProblem<'_>, h: &[f64], newton: bool) {
+        let u2 = 0.5 * prob.sliding_m_s;
         for i in 0..self.n - 1 {
             let hm = 0.5 * (h[i] + h[i + 1]);
             let rho = 0.5 * (self.rho[i] + self.rho[i + 1]);
@@ -212,6 +234,13 @@ impl ReynoldsSolver {
             let k = rho * hm * hm * hm * (1.0 / 12.0) * inv_eta * self.inv_dxh[i];
             self.k_half[i] = k;
             self.rhoh_half[i] = rho * hm;
+            let up = if u2 >= 0.0 { i } else { i + 1 };
+            let w = self.wedge_upwind;
+            self.couette_half[i] = if w == 0.0 {
+                rho * hm
+            } else {
+                (1.0 - w) * rho * hm + w * self.rho[up] * h[up]
+            };
             if newton {
                 let half_inv_eta = 0.5 * inv_eta;
                 self.k_left[i] = k * (self.drho[i] * half_inv_rho - self.deta[i] * half_inv_eta);
@@ -219,21 +248,35 @@ impl ReynoldsSolver {
                     k * (self.drho[i + 1] * half_inv_rho - self.deta[i + 1] * half_inv_eta);
             }
         }
-        let u2 = 0.5 * prob.sliding_m_s;
+        // ∂(ρh)_f/∂p at the face's left and right node (face f between
+        // nodes f and f + 1).
+        let w = self.wedge_upwind;
+        let dflux = |s: &Self, f: usize| -> (f64, f64) {
+            let hm = 0.5 * (h[f] + h[f + 1]);
+            let (mut dl, mut dr) = (
+                (1.0 - w) * 0.5 * s.drho[f] * hm,
+                (1.0 - w) * 0.5 * s.drho[f + 1] * hm,
+            );
+            if u2 >= 0.0 {
+                dl += w * s.drho[f] * h[f];
+            } else {
+                dr += w * s.drho[f + 1] * h[f + 1];
+            }
+            (dl, dr)
+        };
         for i in 1..self.n - 1 {
             let km = self.k_half[i - 1];
             let kp = self.k_half[i];
             let vol = self.wgt[i];
-            let rhs = -u2 * (self.rhoh_half[i] - self.rhoh_half[i - 1])
+            let rhs = -u2 * (self.couette_half[i] - self.couette_half[i - 1])
                 - vol * self.rho[i] * prob.squeeze_m_s;
             if newton {
                 let p = &self.p;
-                let h_m = 0.5 * (h[i - 1] + h[i]);
-                let h_p = 0.5 * (h[i] + h[i + 1]);
-                let drhs_l = u2 * h_m * 0.5 * self.drho[i - 1];
-                let drhs_c =
-                    -u2 * (h_p - h_m) * 0.5 * self.drho[i] - vol * self.drho[i] * prob.squeeze_m_s;
-                let drhs_r = -u2 * h_p * 0.5 * self.drho[i + 1];
+                let (dm_l, dm_r) = dflux(self, i - 1);
+                let (dp_l, dp_r) = dflux(self, i);
+                let drhs_l = u2 * dm_l;
+                let drhs_c = -u2 * (dp_l - dm_r) - vol * self.drho[i] * prob.squeeze_m_s;
+                let drhs_r = -u2 * dp_r;
                 let a = self.k_left[i - 1] * (p[i] - p[i - 1]) - km - drhs_l;
                 let b = self.k_right[i - 1] * (p[i] - p[i - 1])
                     + km

@@ -176,6 +176,8 @@ pub struct MassConserving {
     lenient: bool,
     /// The deformed film of the elastic fixed point (m; work array).
     pub(super) film_m: Vec<f64>,
+    /// Scratch film of the elastic fixed point (m).
+    pub(super) work_m: Vec<f64>,
 }
 
 impl MassConserving {
@@ -205,6 +207,7 @@ impl MassConserving {
             pc: vec![0.0; n],
             lenient: false,
             film_m: Vec::new(),
+            work_m: Vec::new(),
         }
     }
 
@@ -310,6 +313,8 @@ impl ReynoldsSolver {
         for it in 0..MAX_RHEOLOGY_ITERATIONS {
             iterations = it + 1;
             self.update_rheology(prob);
+            // (`wedge_upwind` is the elastic coupling's, set by the caller;
+            // 0 for rigid surfaces.)
             self.assemble(prob, h, false);
             self.p_old.copy_from_slice(&self.p);
             // A rheology and a partition that keep trading places (a zone
@@ -542,8 +547,8 @@ impl ReynoldsSolver {
                 } else {
                     self.k_half[i]
                 };
-                let rm = u2 * self.rhoh_half[i - 1];
-                let rp = u2 * self.rhoh_half[i];
+                let rm = u2 * self.couette_half[i - 1];
+                let rp = u2 * self.couette_half[i];
                 let vol = self.wgt[i] * self.rho[i];
                 // Time term V ρ (θ h − θ⁰ h⁰)/Δt, h⁰ = h − Δt ∂h/∂t.
                 let (th_coef, th_const) = if dt.is_finite() {
@@ -738,7 +743,7 @@ impl ReynoldsSolver {
             };
             let g = if Self::gas_face(mc, i, n) { 0.0 } else { 1.0 };
             -g * w * self.k_half[i] * (self.p[i + 1] - self.p[i])
-                + u2 * self.rhoh_half[i] * Self::theta_at(mc, up, n)
+                + u2 * self.couette_half[i] * Self::theta_at(mc, up, n)
         };
         let (top, bottom) = (flux(0), flux(n - 2));
         mc.flow_top_kg_m_s = top;
@@ -795,10 +800,10 @@ impl ReynoldsSolver {
                 + 3.0 * wp * self.k_half[i] / hp * (pj(i) - pj(i + 1))
                 + u2 * (rho_p * th(up_p) - rho_m * th(up_m));
             if up_m == inlet {
-                dr -= u2 * self.rhoh_half[i - 1] * dtheta_in;
+                dr -= u2 * self.couette_half[i - 1] * dtheta_in;
             }
             if up_p == inlet {
-                dr += u2 * self.rhoh_half[i] * dtheta_in;
+                dr += u2 * self.couette_half[i] * dtheta_in;
             }
             let vol = self.wgt[i] * self.rho[i];
             dr += if dt.is_finite() {

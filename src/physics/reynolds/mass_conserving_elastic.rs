@@ -49,8 +49,11 @@ use super::elastic::dense_lu::DenseLu;
 use super::{FilmError, FilmProblem, FilmSummary, MassConserving, ReynoldsSolver};
 use crate::physics::elastic_film::dot;
 
-/// Film fixed-point iterations of one solve.
+/// Film fixed-point iterations of one shape iteration.
 const MAX_FILM_ITERATIONS: usize = 300;
+/// Secant iterations on the smallest film (the outer level of the fixed
+/// point).
+const MAX_OUTER_ITERATIONS: usize = 30;
 /// Convergence: the film moves by less than this fraction of the smallest
 /// film.
 const FILM_TOL: f64 = 1e-11;
@@ -173,17 +176,24 @@ impl ReynoldsSolver {
     ) -> Result<FilmSummary, FilmError> {
         // The rigid film first. Where it has no finite pressure (a film
         // between rigid surfaces past its largest load: the loads that
-        // need the deflection most), straight to the elastic start below.
-        let rigid = match self.solve_mass_conserving(prob, mc) {
-            Ok(first) => {
-                let (skipped, ratio) = self.refresh_film(prob)?;
-                if skipped {
-                    return Ok(first);
+        // need the deflection most), or no film at all (the rigid-body
+        // approach closes it: only the deflection opens it), straight to
+        // the elastic start below.
+        let closed = prob.h_m.iter().any(|&h| h <= 0.0);
+        let rigid = if closed {
+            None
+        } else {
+            match self.solve_mass_conserving(prob, mc) {
+                Ok(first) => {
+                    let (skipped, ratio) = self.refresh_film(prob)?;
+                    if skipped {
+                        return Ok(first);
+                    }
+                    Some((first, ratio))
                 }
-                Some((first, ratio))
+                Err(e) if e.is_unbounded_pressure() => None,
+                Err(e) => return Err(e),
             }
-            Err(e) if e.is_unbounded_pressure() => None,
-            Err(e) => return Err(e),
         };
         let mut film = std::mem::take(&mut mc.film_m);
         film.clear();
@@ -207,6 +217,7 @@ impl ReynoldsSolver {
             r = self.solve_from_current(&ss).and_then(|_| {
                 film.clear();
                 film.extend_from_slice(self.deformed_film_m().unwrap_or(prob.h_m));
+                self.set_wedge_from_coupling();
                 let start = self.solve_mass_conserving(
                     &FilmProblem {
                         h_m: &film,
@@ -222,6 +233,13 @@ impl ReynoldsSolver {
         r
     }
 
+    /// The wedge flux's upwind weight of the deformed film: the coupling's
+    /// compliance blend, as in the Swift–Stieber coupling (`assemble`), so
+    /// that where the film is full both solve the same equations.
+    fn set_wedge_from_coupling(&mut self) {
+        self.wedge_upwind = self.elastic.as_ref().map_or(0.0, |c| c.wedge_weight());
+    }
+
     /// Deforms the undeformed film of `prob` by the current pressure;
     /// (whether the deflection is negligible, its size relative to the
     /// film).
@@ -234,6 +252,16 @@ impl ReynoldsSolver {
     /// The fixed point film = deform(p(film)) from `film`, whose pressure
     /// (summary `sum`) is in the solver and its deformation in the
     /// coupling.
+    ///
+    /// The clearance is the rigid-body approach, so the deformed film
+    /// carries a uniform part of the deflection: a film thicker everywhere
+    /// carries less load and deflects less, a mode the plain iteration
+    /// resolves poorly on a heavily loaded film. So the fixed point is
+    /// solved in two levels. Inside, at a given smallest film m, the mapped
+    /// film is shifted uniformly so that its smallest value is m (the shape
+    /// iteration, which contracts well); outside, m is found by the secant
+    /// method so that the shift vanishes, φ(m) = min deform(p) − m = 0 (φ
+    /// falls as m grows: a thicker film carries less and deflects less).
     fn film_fixed_point(
         &mut self,
         prob: &FilmProblem<'_>,
@@ -241,21 +269,88 @@ impl ReynoldsSolver {
         film: &mut [f64],
         mut sum: FilmSummary,
     ) -> Result<FilmSummary, FilmError> {
-        let h_min = super::elastic::min_film(prob.h_m);
-        let mut anderson = Anderson::new(film.len());
         let mut iterations = sum.rheology_iterations;
+        let mut m = super::elastic::min_film(film);
+        // (m, φ) of the last two outer iterations.
+        let mut prev: Option<(f64, f64)> = None;
+        for _ in 0..MAX_OUTER_ITERATIONS {
+            sum = self.film_shape_fixed_point(prob, mc, film, sum, m, &mut iterations)?;
+            let c = self.elastic.as_ref().ok_or(FilmError::NonFinite)?;
+            if c.skipped() {
+                // The deflection became negligible: the rigid film.
+                self.wedge_upwind = 0.0;
+                return self.solve_mass_conserving(prob, mc);
+            }
+            let h_min = super::elastic::min_film(&c.h);
+            let phi = h_min - m;
+            if phi.abs() <= FILM_TOL * h_min.max(m) * 10.0 || phi.abs() <= 1e-16 {
+                sum.deflection_m = c.max_deflection_m();
+                sum.rheology_iterations = iterations;
+                return Ok(sum);
+            }
+            let m_new = match prev {
+                Some((m0, p0)) if (phi - p0).abs() > 0.0 && (m - m0).abs() > 0.0 => {
+                    let slope = (phi - p0) / (m - m0);
+                    if slope < 0.0 {
+                        m - phi / slope
+                    } else {
+                        m + 0.5 * phi
+                    }
+                }
+                // First step: the fixed-point step, halved.
+                _ => m + 0.5 * phi,
+            };
+            prev = Some((m, phi));
+            // A positive film, at most a factor 4 from the last.
+            m = m_new.clamp(0.25 * m, 4.0 * m);
+        }
+        Err(FilmError::RheologyNotConverged {
+            iterations,
+            change: f64::NAN,
+        })
+    }
+
+    /// The shape iteration of `film_fixed_point` at the smallest film
+    /// `m`: film = deform(p(film)) shifted so that its smallest value is m,
+    /// accelerated by Anderson mixing, until the film moves by less than
+    /// `FILM_TOL` of m (or by less than `FILM_FLOOR` and no longer halving).
+    fn film_shape_fixed_point(
+        &mut self,
+        prob: &FilmProblem<'_>,
+        mc: &mut MassConserving,
+        film: &mut [f64],
+        mut sum: FilmSummary,
+        m: f64,
+        iterations: &mut usize,
+    ) -> Result<FilmSummary, FilmError> {
+        let mut anderson = Anderson::new(film.len());
         let (mut best, mut since_best) = (f64::INFINITY, 0);
         let mut change = f64::INFINITY;
-        for _ in 0..MAX_FILM_ITERATIONS {
+        let mut g = std::mem::take(&mut mc.work_m);
+        let mut steps = 0;
+        let out = loop {
+            steps += 1;
+            if steps > MAX_FILM_ITERATIONS {
+                break Err(FilmError::RheologyNotConverged {
+                    iterations: *iterations,
+                    change,
+                });
+            }
             let c = self.elastic.as_ref().ok_or(FilmError::NonFinite)?;
+            if c.skipped() {
+                break Ok(sum);
+            }
+            let lift = m - super::elastic::min_film(&c.h);
+            g.clear();
+            g.extend(c.h.iter().map(|v| v + lift));
             change = film
                 .iter()
-                .zip(&c.h)
+                .zip(&g)
                 .map(|(a, b)| (a - b).abs())
                 .fold(0.0, f64::max)
-                / h_min;
+                / m;
             if !change.is_finite() {
-                return Err(FilmError::NonFinite);
+                break Err(FilmError::NonFinite);
             }
             if change < 0.5 * best {
                 best = change;
@@ -264,22 +359,20 @@ impl ReynoldsSolver {
                 since_best += 1;
             }
             if change < FILM_TOL || (change < FILM_FLOOR && since_best >= FLOOR_STEPS) {
-                sum.deflection_m = c.max_deflection_m();
-                sum.rheology_iterations = iterations;
-                return Ok(sum);
+                break Ok(sum);
             }
-            anderson.step(film, &c.h, change);
-            sum = self.solve_mass_conserving(&FilmProblem { h_m: film, ..*prob }, mc)?;
-            iterations += sum.rheology_iterations;
-            let (skipped, _) = self.refresh_film(prob)?;
-            if skipped {
-                // The deflection became negligible: the rigid film.
-                return self.solve_mass_conserving(prob, mc);
+            anderson.step(film, &g, change);
+            self.set_wedge_from_coupling();
+            sum = match self.solve_mass_conserving(&FilmProblem { h_m: film, ..*prob }, mc) {
+                Ok(s) => s,
+                Err(e) => break Err(e),
+            };
+            *iterations += sum.rheology_iterations.max(1);
+            if let Err(e) = self.refresh_film(prob) {
+                break Err(e);
             }
-        }
-        Err(FilmError::RheologyNotConverged {
-            iterations: MAX_FILM_ITERATIONS,
-            change,
-        })
+        };
+        mc.work_m = g;
+        out
     }
 }

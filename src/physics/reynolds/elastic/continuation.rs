@@ -5,30 +5,19 @@
 use super::*;
 
 impl ReynoldsSolver {
-    /// σ = d ln h_min/d ln W of the last load-prescribed solve, from its
-    /// bordered LU: [J, ∂F/∂c'; wᵀ, 0] (dp, dc') = (0, dW), and the change
-    /// of the film at its thinnest node k, dh_k = x_k dc' + (dh/dp)_k · dp
-    /// (the held reference node, whose film is c', may differ from k).
+    /// σ = dc'/d ln W (m) of the last load-prescribed solve (c' the trial
+    /// clearance, the rigid-body approach), from its bordered LU:
+    /// [J, ∂F/∂c'; wᵀ, 0] (dp, dc') = (0, dW). Negative: a larger load
+    /// presses the bodies closer.
     pub(super) fn load_slope(&self, c: &mut Coupling) -> f64 {
-        let n = self.n;
         let m = c.free.len();
         let mut rhs = std::mem::take(&mut c.work2);
         rhs[..m].iter_mut().for_each(|v| *v = 0.0);
         rhs[m] = 1.0;
         c.lu.solve_transposed(&mut rhs[..m + 1]);
         let dc_dw = rhs[m];
-        let (k, h_min) =
-            c.h.iter().enumerate().fold(
-                (0, f64::INFINITY),
-                |a, (i, &v)| if v < a.1 { (i, v) } else { a },
-            );
-        let row = &c.hmat[k * n..(k + 1) * n];
-        let mut dh = c.xs[k] * dc_dw;
-        for (fi, &i) in c.free.iter().enumerate() {
-            dh += row[i] * rhs[fi];
-        }
         c.work2 = rhs;
-        dh * c.load_w / h_min
+        dc_dw * c.load_w
     }
 
     /// A load-prescribed solve at `w` from the current state (pressure and
@@ -49,22 +38,21 @@ impl ReynoldsSolver {
     }
 
     /// Continuation in the load from a load-prescribed solution (pressure,
-    /// `c.shift`, `c.load_w`, `c.sigma`) to the given clearance: the
-    /// smallest film h_min(W) of load-prescribed solutions is driven to c,
-    /// by Newton steps on ln h_min(ln W) with the slope σ of each solve (at
-    /// most ×2 in W) until a load with h_min < c is found, then by
-    /// regula falsi (Illinois) inside the bracket; a step whose solve fails
-    /// is halved. The clearance is insensitive to the load in the EHL
-    /// regime (σ ≈ −0.1), which is what makes a solve at fixed clearance
-    /// from far away fail and one at fixed load succeed.
+    /// `c.shift`, `c.load_w`, `c.sigma`) to the given clearance: the trial
+    /// clearance c'(W) = c + shift of load-prescribed solutions is driven to
+    /// c, by Newton steps on c'(ln W) with the slope σ of each solve (at
+    /// most ×2 in W) until a load with c' < c is found, then by regula
+    /// falsi (Illinois) inside the bracket; a step whose solve fails is
+    /// halved. The clearance is insensitive to the load in the EHL regime
+    /// (the film hardly thins, the bodies' approach grows as W ln W), which
+    /// is what makes a solve at fixed clearance from far away fail and one
+    /// at fixed load succeed.
     ///
-    /// h_min(W) need not be monotone: with the squeeze rate given, a
-    /// growing load flattens a wider contact, whose squeeze film then stands
-    /// thicker, and on a coarse grid the smallest film wanders between
-    /// nodes. Until a bracket exists the load keeps growing (σ ≥ 0 steps
-    /// ×2); if no film as thin as c appears within 10⁴ × the starting load
-    /// (or a solve fails for good), the clearance is reported as having no
-    /// finite solution (a force balance then opens the film).
+    /// With the rigid-body approach as the clearance, c'(W) falls
+    /// monotonically (pressing harder brings the bodies closer). Should no
+    /// load within 10⁴ × the starting one reach c (or a solve fail for
+    /// good), the clearance is reported as having no finite solution (a
+    /// force balance then opens the film).
     pub(super) fn load_continuation(
         &mut self,
         prob: &FilmProblem<'_>,
@@ -73,10 +61,8 @@ impl ReynoldsSolver {
         scale: f64,
         steps: &mut usize,
     ) -> Result<(), FilmError> {
-        let c_given = min_film(prob.h_m);
-        let target = c_given.ln();
         let u_start = c.load_w.ln();
-        // (ln W, ln h_min − ln c) with g > 0 (lo) and g < 0 (hi).
+        // (ln W, c' − c) with g > 0 (lo) and g < 0 (hi).
         let (mut lo, mut hi): (Option<(f64, f64)>, Option<(f64, f64)>) = (None, None);
         let mut side = 0i8;
         let max_du = std::f64::consts::LN_2;
@@ -88,12 +74,8 @@ impl ReynoldsSolver {
         };
         for _ in 0..60 {
             let u = c.load_w.ln();
-            // The smallest film of the load-prescribed solution (its shape
-            // does not depend on the reference node, only the label c' of
-            // the held node does).
-            let h_min = c.h.iter().copied().fold(f64::INFINITY, f64::min);
-            let g = h_min.ln() - target;
-            if g.abs() < LOAD_CONTINUATION_TOL {
+            let g = c.shift;
+            if g.abs() <= LOAD_CONTINUATION_TOL * c.sigma.abs() || g.abs() < 1e-9 * min_film(&c.h) {
                 return Ok(());
             }
             let mut un = match (g > 0.0, hi) {
@@ -128,6 +110,9 @@ impl ReynoldsSolver {
                     side = -1;
                     match lo {
                         Some(_) => f64::NAN,
+                        None if c.sigma < 0.0 && c.sigma.is_finite() => {
+                            u + (-g / c.sigma).clamp(-max_du, max_du)
+                        }
                         None => u - max_du,
                     }
                 }
@@ -175,21 +160,20 @@ impl ReynoldsSolver {
     /// solution (or a cold start), Newton on the bordered system, stepping
     /// the load geometrically (at most ×2, halved on failure) to `load`.
     /// Returns the summary (`dload_dshift` = dw/dc of the solution) and the
-    /// clearance (its smallest film).
+    /// clearance (the rigid-body approach c').
     pub(in crate::physics::reynolds) fn solve_load(
         &mut self,
         prob: &FilmProblem<'_>,
         c: &mut Coupling,
         load: f64,
     ) -> Result<(FilmSummary, f64), FilmError> {
-        let n = self.n;
         let p_c = prob.p_cav_pa.min(prob.p_top_pa).min(prob.p_bot_pa);
         let scale = prob.p_top_pa.abs().max(prob.p_bot_pa.abs()).max(1.0);
         let c_given = min_film(prob.h_m);
         let mut steps = 0;
         c.blend = 1.0;
         let mut started = false;
-        if let Some(c_prev) = c.sol_c.filter(|v| *v > 0.0 && c.sol_w > 0.0) {
+        if let Some(c_prev) = c.sol_c.filter(|_| c.sol_w > 0.0) {
             self.p.copy_from_slice(&c.sol_p);
             c.shift = c_prev - c_given;
             c.has_film = false;
@@ -240,27 +224,18 @@ impl ReynoldsSolver {
                 });
             }
         }
-        // The clearance (for the squeeze rate) is the film at the held
-        // reference node: solve again until that node is the thinnest.
-        for _ in 0..4 {
-            let h_ref = c.h[c.ref_node];
-            if !c.h.iter().any(|&v| v < h_ref * (1.0 - 1e-12)) {
-                break;
-            }
-            self.newton_at_load(prob, c, p_c, scale, load, &mut steps)?;
-        }
         if self.p.iter().any(|v| !v.is_finite()) {
             self.have_pressure = false;
             return Err(FilmError::NonFinite);
         }
         self.have_pressure = true;
-        let h_min = c.h.iter().copied().fold(f64::INFINITY, f64::min);
+        let clearance = c_given + c.shift;
         let summary = FilmSummary {
             rheology_iterations: steps,
             elastic_newton_steps: steps,
             rheology_change: c.last_step,
             load_n_per_m: self.integrate(&self.p),
-            dload_dshift: c.load_w / (c.sigma * h_min),
+            dload_dshift: c.load_w / c.sigma,
             p_max_pa: self.p.iter().copied().fold(f64::NEG_INFINITY, f64::max),
             cavitated_nodes: self.active.iter().filter(|&&a| a).count(),
             deflection_m: c.max_defl,
@@ -270,15 +245,15 @@ impl ReynoldsSolver {
         self.compute_film_fraction(prob, &h, p_c);
         c.h = h;
         c.dh_dc.iter_mut().for_each(|v| *v = 1.0);
-        c.keep_solution(&self.p, h_min, summary.load_n_per_m);
-        let _ = n;
-        Ok((summary, h_min))
+        c.keep_solution(&self.p, clearance, summary.load_n_per_m);
+        Ok((summary, clearance))
     }
 
     /// A first coupled solution for the load continuation where none is
-    /// kept: the weakly coupled (Picard) solve at clearances 2, 4, 8 … × c,
-    /// where the deflection is smaller relative to the film, until one
-    /// converges; then a load-prescribed solve at its load.
+    /// kept: the weakly coupled (Picard) solve at clearances 2, 4, 8 … × c
+    /// (from 1e−8 m should c not be positive: the bodies pressed into each
+    /// other), where the deflection is smaller relative to the film, until
+    /// one converges; then a load-prescribed solve at its load.
     pub(super) fn cold_start(
         &mut self,
         prob: &FilmProblem<'_>,
@@ -291,7 +266,11 @@ impl ReynoldsSolver {
         let c_given = min_film(prob.h_m);
         let mut h0s = vec![0.0; n];
         for k in 1..=20 {
-            let shift = c_given * (2.0_f64.powi(k) - 1.0);
+            let shift = if c_given > 0.0 {
+                c_given * (2.0_f64.powi(k) - 1.0)
+            } else {
+                1e-8 * 2.0_f64.powi(k - 1) - c_given
+            };
             for (v, &h) in h0s.iter_mut().zip(prob.h_m) {
                 *v = h + shift;
             }
@@ -364,7 +343,7 @@ impl ReynoldsSolver {
             // minimum of c(W) is rejected.
             if !(direct && slope < 0.0) {
                 let mut started = false;
-                if let Some(c_prev) = c.sol_c.filter(|v| *v > 0.0 && c.sol_w > 0.0) {
+                if let Some(c_prev) = c.sol_c.filter(|_| c.sol_w > 0.0) {
                     self.p.copy_from_slice(&c.sol_p);
                     c.shift = c_prev - c_given;
                     c.has_film = false;
@@ -390,12 +369,9 @@ impl ReynoldsSolver {
                     return Err(unbounded(steps));
                 }
             }
-            // Consistency of the held quantities with the solution: the
-            // blend, and the reference node (still the thinnest?).
+            // Consistency of the held blend with the solution.
             let s = blend(c.ratio);
-            let h_ref = c.h[c.ref_node];
-            let hopped = c.h.iter().any(|&v| v < h_ref * (1.0 - 1e-12));
-            if (s - c.blend).abs() <= 1e-9 && !hopped {
+            if (s - c.blend).abs() <= 1e-9 {
                 break;
             }
             c.blend = s;

@@ -12,10 +12,6 @@ impl Coupling {
             h: vec![0.0; n],
             dh_dc: vec![1.0; n],
             delta: vec![0.0; n],
-            ref_node: 0,
-            hold_ref: false,
-            gref: Vec::new(),
-            gref_node: usize::MAX,
             q: vec![0.0; n],
             blend: 0.0,
             ratio: 0.0,
@@ -79,6 +75,16 @@ impl Coupling {
     /// r = max |δ_i| / h_m,i of the last refresh.
     pub(in crate::physics::reynolds) fn ratio(&self) -> f64 {
         self.ratio
+    }
+
+    /// The upwind weight of the wedge flux for the film in use
+    /// (`assemble`): the compliance blend s, 0 where the film is rigid.
+    pub(in crate::physics::reynolds) fn wedge_weight(&self) -> f64 {
+        if self.skipped {
+            0.0
+        } else {
+            self.blend
+        }
     }
 
     /// Whether the last refresh left the film rigid.
@@ -147,36 +153,17 @@ impl Coupling {
         !(self.film.variation_bound_m(w, qmax) >= SKIP_RELATIVE_DEFLECTION * h0_min)
     }
 
-    /// The deformed film from `delta` (full compliance, apex-relative) and
-    /// the blend s: h_i = h_m,i + s (δ_i − δ_k*) − (h_m,k* − min h_m), k*
-    /// the node where h_m + s δ is least (or the held one), so that the
-    /// smallest film stays the clearance (the undeformed smallest film).
-    /// Sets `h`, `ref_node`, `max_defl`; false if the film is not positive
-    /// and finite.
+    /// The deformed film from `delta` (full compliance) and the blend s:
+    /// h_i = h_m,i + s δ_i, h_m = c + h_s the rigid-body film (c the
+    /// rigid-body approach, which may be negative). Sets `h`, `max_defl`;
+    /// false if the film is not positive and finite.
     pub(super) fn deform(&mut self, h0: &[f64]) -> bool {
         let n = self.film.len();
         let s = self.blend;
-        let (mut k, mut best) = (0, f64::INFINITY);
-        let mut h0_min = f64::INFINITY;
-        for i in 0..n {
-            let g = h0[i] + s * self.delta[i];
-            if g < best {
-                best = g;
-                k = i;
-            }
-            h0_min = h0_min.min(h0[i]);
-        }
-        if self.hold_ref {
-            k = self.ref_node;
-            best = h0[k] + s * self.delta[k];
-        }
-        self.ref_node = k;
-        let lift = h0[k] - h0_min;
-        let dk = self.delta[k];
-        let mut feasible = best.is_finite();
+        let mut feasible = true;
         let mut dmax = 0.0_f64;
         for i in 0..n {
-            let d = s * (self.delta[i] - dk) - lift;
+            let d = s * self.delta[i];
             let v = h0[i] + d;
             self.h[i] = v;
             dmax = dmax.max(d.abs());
@@ -186,21 +173,15 @@ impl Coupling {
         feasible
     }
 
-    /// Row i of G̃ = G − 1 G_{k*} (k* = `ref_node`): the deflection relative
-    /// to the reference node, which the film's slopes follow.
-    pub(super) fn gref_row(&mut self, i: usize) -> &[f64] {
-        let n = self.film.len();
-        if self.gref_node != self.ref_node {
-            self.gref.resize(n * n, 0.0);
-            let k = self.ref_node;
-            for r in 0..n {
-                for j in 0..n {
-                    self.gref[r * n + j] = self.film.row(r)[j] - self.film.row(k)[j];
-                }
-            }
-            self.gref_node = k;
+    /// r = max_i δ_i / h_m,i, the deflection relative to the rigid-body
+    /// film (infinite where that film is not positive: only the
+    /// deflection keeps it open).
+    pub(super) fn relative_deflection(&self, h0: &[f64]) -> f64 {
+        let mut r = 0.0_f64;
+        for (d, &h) in self.delta.iter().zip(h0) {
+            r = r.max(if h > 0.0 { d.abs() / h } else { f64::INFINITY });
         }
-        &self.gref[i * n..(i + 1) * n]
+        r
     }
 
     /// Picard refresh: the film from the deflection of pressure `p` (the
@@ -212,7 +193,6 @@ impl Coupling {
         p: &[f64],
         wgt: &[f64],
     ) -> bool {
-        let n = self.film.len();
         let h0 = prob.h_m;
         let (w, qmax, lo, hi) = self.load_at(prob, p, wgt, true);
         let h0_min = h0.iter().copied().fold(f64::INFINITY, f64::min);
@@ -222,10 +202,7 @@ impl Coupling {
         }
         let inv_e = 1.0 / self.film.composite_modulus_pa();
         self.film.apply(&self.q, lo, hi, inv_e, &mut self.delta);
-        let mut r = 0.0_f64;
-        for i in 0..n {
-            r = r.max(self.delta[i].abs() / h0[i]);
-        }
+        let r = self.relative_deflection(h0);
         let s = blend(r);
         if s == 0.0 {
             self.set_rigid(h0, r);
@@ -242,7 +219,7 @@ impl Coupling {
     /// The film at pressure `p` with the asperity pressure at that same
     /// film (implicit: fixed-point iteration, Newton on the asperity-contact
     /// nodes should it contract slowly), compliance s/E' with the blend s
-    /// held. Sets `h`, `delta`, `ref_node`, `ratio`, `max_defl`; false if
+    /// held. Sets `h`, `delta`, `ratio`, `max_defl`; false if
     /// the film is not positive and finite.
     pub(super) fn film_at(&mut self, prob: &FilmProblem<'_>, p: &[f64]) -> bool {
         let n = self.film.len();
@@ -261,7 +238,6 @@ impl Coupling {
         }
         // work = (1/E') G q_p: the film-pressure deflection.
         self.film.apply(&self.q, lo, hi, inv_e, &mut self.work);
-        let h0_min = h0.iter().copied().fold(f64::INFINITY, f64::min);
         let feasible = match self.film.asperity().copied() {
             None => {
                 self.delta.copy_from_slice(&self.work);
@@ -315,15 +291,18 @@ impl Coupling {
                     if !res_max.is_finite() {
                         return false;
                     }
-                    if res_max <= FILM_TOL * h0_min {
+                    // Relative to the smallest film (the deformed one: the
+                    // rigid-body film may be negative).
+                    let h_scale = min_film(&self.h_save);
+                    if res_max <= FILM_TOL * h_scale {
                         converged = true;
                         break;
                     }
                     use_newton |= res_max > 0.3 * prev_res;
                     prev_res = res_max;
-                    // Newton: (I − C G̃ Q_h) Δx = −R from the old film x,
+                    // Newton: (I − C G Q_h) Δx = −R from the old film x,
                     // on the contact nodes A and extended:
-                    // Δx = −R + C G̃_{:,A} Q_A Δx_A.
+                    // Δx = −R + C G_{:,A} Q_A Δx_A.
                     let m = self.asp_nodes.len();
                     if use_newton && m > 0 && c > 0.0 {
                         let nodes = std::mem::take(&mut self.asp_nodes);
@@ -332,7 +311,7 @@ impl Coupling {
                         mat.clear();
                         mat.resize(m * m, 0.0);
                         for (bi, &i) in nodes.iter().enumerate() {
-                            let row = self.gref_row(i);
+                            let row = self.film.row(i);
                             for (bj, &j) in nodes.iter().enumerate() {
                                 mat[bj * m + bi] =
                                     f64::from(u8::from(bi == bj)) - c * row[j] * slope[bj];
@@ -348,7 +327,7 @@ impl Coupling {
                                 *v *= d;
                             }
                             for i in 0..n {
-                                let row = self.gref_row(i);
+                                let row = self.film.row(i);
                                 let mut acc = 0.0;
                                 for (k, &j) in nodes.iter().enumerate() {
                                     acc += row[j] * ya[k];
@@ -372,28 +351,23 @@ impl Coupling {
                 self.h.iter().all(|&v| v > 0.0 && v.is_finite())
             }
         };
-        let mut r = 0.0_f64;
-        for i in 0..n {
-            r = r.max(self.delta[i].abs() / h0[i]);
-        }
-        self.ratio = r;
+        self.ratio = self.relative_deflection(h0);
         self.skipped = false;
         self.has_film = true;
         feasible
     }
 
-    /// dh/dp (row-major n × n) at the current film: C G̃ Q_p corrected on
-    /// the asperity nodes A, (I − C G̃ Q_h)⁻¹ C G̃ Q_p
-    /// = C G̃ Q_p + Z Y with Z = C G̃_{:,A} Q_A and Y = (I − C G̃_AA Q_A)⁻¹
-    /// (C G̃ Q_p)_A (the rows A of dh/dp); G̃ the influence matrix relative
-    /// to the reference node. Columns j with p_j ≤ p_ref are zero.
+    /// dh/dp (row-major n × n) at the current film: C G Q_p corrected on
+    /// the asperity nodes A, (I − C G Q_h)⁻¹ C G Q_p
+    /// = C G Q_p + Z Y with Z = C G_{:,A} Q_A and Y = (I − C G_AA Q_A)⁻¹
+    /// (C G Q_p)_A (the rows A of dh/dp). Columns j with p_j ≤ p_ref are zero.
     pub(super) fn film_jacobian(&mut self, prob: &FilmProblem<'_>, p: &[f64]) -> bool {
         let n = self.film.len();
         let p_ref = prob.p_top_pa.min(prob.p_bot_pa);
         let c = self.blend / self.film.composite_modulus_pa();
         let mut hmat = std::mem::take(&mut self.hmat);
         for i in 0..n {
-            let row = self.gref_row(i);
+            let row = self.film.row(i);
             let out = &mut hmat[i * n..(i + 1) * n];
             for j in 0..n {
                 out[j] = if p[j] > p_ref { c * row[j] } else { 0.0 };
@@ -422,10 +396,10 @@ impl Coupling {
         let mut mat = std::mem::take(&mut self.asp_lu.a);
         mat.clear();
         mat.resize(m * m, 0.0);
-        // Zᵀ (m × n, column-major): Z_ik = C G̃_{i,A_k} Q_k.
+        // Zᵀ (m × n, column-major): Z_ik = C G_{i,A_k} Q_k.
         let mut zt = vec![0.0; m * n];
         for i in 0..n {
-            let row = self.gref_row(i);
+            let row = self.film.row(i);
             for (k, &l) in nodes.iter().enumerate() {
                 zt[i * m + k] = c * row[l] * slope[k];
             }
@@ -442,7 +416,7 @@ impl Coupling {
         if !self.asp_lu.factor() {
             return false;
         }
-        // Y (m × n, column-major) from the rows A of C G̃ Q_p.
+        // Y (m × n, column-major) from the rows A of C G Q_p.
         let mut y = vec![0.0; m * n];
         for j in 0..n {
             for (k, &i) in self.asp_nodes.iter().enumerate() {
@@ -461,7 +435,7 @@ impl Coupling {
         true
     }
 
-    /// x = (I − C G̃ Q_h)⁻¹ 1: the film's direct change with the clearance
+    /// x = (I − C G Q_h)⁻¹ 1: the film's direct change with the clearance
     /// at fixed pressure (1 without asperity contact), into `xs`
     /// (after `film_jacobian`, whose asperity LU and Zᵀ it uses).
     pub(super) fn film_shift(&mut self) -> bool {

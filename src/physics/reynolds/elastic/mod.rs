@@ -140,7 +140,7 @@
 #![allow(clippy::type_complexity)]
 
 use super::{FilmError, FilmProblem, FilmSummary, ReynoldsSolver};
-use crate::physics::elastic_film::{apply_rows, dot, ElasticFilm};
+use crate::physics::elastic_film::{dot, ElasticFilm};
 use dense_lu::DenseLu;
 use faer::linalg::matmul::matmul;
 use faer::{Accum, MatMut, MatRef, Par};
@@ -168,9 +168,13 @@ const MAX_DIRECT_STEPS: usize = 15;
 const MAX_NEWTON_STEPS: usize = 60;
 /// Newton steps per load step of the continuation before it is shortened.
 const MAX_STAGE_STEPS: usize = 25;
-/// The load continuation ends this close to the clearance (|ln c'/c|);
-/// a Newton solve at the clearance itself finishes.
-const LOAD_CONTINUATION_TOL: f64 = 1e-7;
+/// The load continuation ends once the trial clearance c' is this close to
+/// the clearance in the load's terms, |c' − c| ≤ tol · |dc'/d ln W| (the
+/// load within about 1e−4 of the one at c); a Newton solve at the
+/// clearance itself finishes (with the rigid-body approach as the
+/// clearance, dw/dc is moderate, so that Newton step starts well inside
+/// its basin).
+const LOAD_CONTINUATION_TOL: f64 = 1e-4;
 /// Convergence of the dense Newton iteration: the last full step, relative
 /// to the pressure scale.
 const NEWTON_TOL: f64 = 1e-10;
@@ -200,16 +204,8 @@ pub(super) struct Coupling {
     pub(super) h: Vec<f64>,
     /// dh_i/dc of the last solve (−).
     pub(super) dh_dc: Vec<f64>,
-    /// Full-compliance deflection δ_i − δ_apex of the last refresh (m).
+    /// Full-compliance deflection δ_i of the last refresh (m).
     delta: Vec<f64>,
-    /// Reference node k*: where the deformed film is thinnest.
-    ref_node: usize,
-    /// Hold k* (within one Newton solve, whose equations must stay smooth:
-    /// the thinnest node may hop as the pressure changes).
-    hold_ref: bool,
-    /// G̃ = G − 1 G_{k*} (row-major n × n) for `gref_node`.
-    gref: Vec<f64>,
-    gref_node: usize,
     /// Deforming pressure q (Pa).
     q: Vec<f64>,
     /// Compliance blend s ∈ [0, 1].

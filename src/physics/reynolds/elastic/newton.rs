@@ -7,11 +7,13 @@ use super::*;
 impl ReynoldsSolver {
     /// ∂F_i/∂h_{i−1}, ∂F_i/∂h_i, ∂F_i/∂h_{i+1} of the last assembly, with
     /// F_i = g_{i−½}(p_i − p_{i−1}) + g_{i+½}(p_i − p_{i+1})
-    /// plus (U/2)((ρh)_{i+½} − (ρh)_{i−½}) + V_i ρ_i ∂h/∂t and g ∝ h̄³, and
+    /// plus (U/2)((ρh)_{i+½} − (ρh)_{i−½}) + V_i ρ_i ∂h/∂t, g ∝ h̄³ and the
+    /// wedge flux (ρh)_f = (1 − w) ρ̄ h̄ + w (ρh)_up(f) of `assemble`, and
     /// the row scales d_i = g_{i−½} + g_{i+½}.
     pub(super) fn film_slopes(&self, prob: &FilmProblem<'_>, h: &[f64], c: &mut Coupling) {
         let u2 = 0.5 * prob.sliding_m_s;
         let p = &self.p;
+        let w = self.wedge_upwind;
         for i in 1..self.n - 1 {
             let hm = 0.5 * (h[i - 1] + h[i]);
             let hp = 0.5 * (h[i] + h[i + 1]);
@@ -21,9 +23,19 @@ impl ReynoldsSolver {
             let rho_p = self.rhoh_half[i] / hp;
             let am = 1.5 * km / hm * (p[i] - p[i - 1]);
             let ap = 1.5 * kp / hp * (p[i] - p[i + 1]);
-            c.bl[i] = am - 0.5 * u2 * rho_m;
-            c.bc[i] = am + ap + 0.5 * u2 * (rho_p - rho_m);
-            c.br[i] = ap + 0.5 * u2 * rho_p;
+            let (rl, r0, rr) = (self.rho[i - 1], self.rho[i], self.rho[i + 1]);
+            // Central part, weight 1 − w.
+            c.bl[i] = am - (1.0 - w) * 0.5 * u2 * rho_m;
+            c.bc[i] = am + ap + (1.0 - w) * 0.5 * u2 * (rho_p - rho_m);
+            c.br[i] = ap + (1.0 - w) * 0.5 * u2 * rho_p;
+            // Upwind part, weight w.
+            if u2 >= 0.0 {
+                c.bl[i] -= w * u2 * rl;
+                c.bc[i] += w * u2 * r0;
+            } else {
+                c.bc[i] -= w * u2 * r0;
+                c.br[i] += w * u2 * rr;
+            }
             c.dscale[i] = km + kp;
         }
     }
@@ -69,6 +81,7 @@ impl ReynoldsSolver {
             return None;
         }
         self.update_rheology(&pr);
+        self.wedge_upwind = c.wedge_weight();
         let h = std::mem::take(&mut c.h);
         self.assemble(&pr, &h, true);
         c.h = h;
@@ -91,9 +104,7 @@ impl ReynoldsSolver {
         steps: &mut usize,
     ) -> Result<(), FilmError> {
         let mut h0s = std::mem::take(&mut c.h0s);
-        c.hold_ref = false;
         let r = self.newton_dense_inner(prob, c, &mut h0s, p_c, scale, mode, max_steps, steps);
-        c.hold_ref = false;
         c.h0s = h0s;
         r
     }
@@ -112,7 +123,6 @@ impl ReynoldsSolver {
     ) -> Result<(), FilmError> {
         let n = self.n;
         let p_ref = prob.p_top_pa.min(prob.p_bot_pa);
-        let c_given = min_film(prob.h_m);
         let load = matches!(mode, Mode::Load(_));
         let mut shift = if load { c.shift } else { 0.0 };
         self.p[0] = prob.p_top_pa;
@@ -129,8 +139,6 @@ impl ReynoldsSolver {
                 self.p[i] = p_ref + 0.5 * (self.p[i] - p_ref);
             }
         }
-        // The thinnest node of the start is held for this solve.
-        c.hold_ref = true;
         let mut prev_step = f64::INFINITY;
         let mut short = 0;
         for _ in 0..max_steps {
@@ -145,12 +153,25 @@ impl ReynoldsSolver {
             let h = std::mem::take(&mut c.h);
             self.film_slopes(&pr, &h, c);
             c.h = h;
-            let theta = self
-                .merit_of_residual(c, p_c, mode)
-                .ok_or(FilmError::NonFinite)?;
             if !c.film_jacobian(&pr, &self.p) || (load && !c.film_shift()) {
                 return Err(FilmError::NonFinite);
             }
+            // Row scales in pressure units: the Jacobian's diagonal where it
+            // exceeds the Poiseuille conductance (in a heavily loaded
+            // contact the viscosity all but stops the Poiseuille flow and
+            // the film's response to the pressure, through the wedge term,
+            // carries the row; scaled by the conductance alone those rows
+            // would dominate the merit by orders of magnitude).
+            for i in 1..n - 1 {
+                let jii = self.diag[i]
+                    + c.bl[i] * c.hmat[(i - 1) * n + i]
+                    + c.bc[i] * c.hmat[i * n + i]
+                    + c.br[i] * c.hmat[(i + 1) * n + i];
+                c.dscale[i] = c.dscale[i].max(jii.abs());
+            }
+            let theta = self
+                .merit_of_residual(c, p_c, mode)
+                .ok_or(FilmError::NonFinite)?;
             // Active set: p = p_c where p − p_c ≤ F/d.
             c.free.clear();
             for i in 0..n {
@@ -241,11 +262,11 @@ impl ReynoldsSolver {
             let dshift = if load { rhs[m] } else { 0.0 };
             c.work2 = rhs;
             let pscale = self.p.iter().fold(scale, |a, &b| a.max(b.abs()));
-            let c_now = c_given + shift;
+            // The clearance step relative to the smallest (deformed) film.
             let full = (c.dp.iter().fold(0.0_f64, |a, &b| a.max(b.abs())) / pscale)
-                .max(dshift.abs() / c_now);
-            // Backtracking line search on the merit, keeping the film and
-            // the clearance positive. A step below the round-off floor is
+                .max(dshift.abs() / min_film(&c.h));
+            // Backtracking line search on the merit, keeping the film
+            // positive. A step below the round-off floor is
             // taken whole: there the merit cannot decrease any further (a
             // step of 1.6e−10, just above the tolerance, was refused for
             // want of a decrease and failed the solve), and the test below
@@ -259,11 +280,9 @@ impl ReynoldsSolver {
                     self.p[i] = c.p_save[i] + t * c.dp[i];
                 }
                 shift = shift_save + t * dshift;
-                if c_given + shift > 0.0 {
-                    if let Some(th) = self.eval_at(prob, c, h0s, shift, p_c, mode) {
-                        if full < NEWTON_FLOOR || th <= (1.0 - 1e-4 * t) * theta || th == 0.0 {
-                            break true;
-                        }
+                if let Some(th) = self.eval_at(prob, c, h0s, shift, p_c, mode) {
+                    if full < NEWTON_FLOOR || th <= (1.0 - 1e-4 * t) * theta || th == 0.0 {
+                        break true;
                     }
                 }
                 t *= 0.5;

@@ -84,8 +84,7 @@ impl ReynoldsSolver {
                 }
             }
             let mut diff = 0.0_f64;
-            let _ = c.gref_row(0);
-            apply_rows(&c.gref, n, &c.q, lo, hi, inv_e, &mut c.work);
+            c.film.apply(&c.q, lo, hi, inv_e, &mut c.work);
             for i in 0..n {
                 let v = 1.0 + c.work[i];
                 diff = diff.max((v - x[i]).abs());
