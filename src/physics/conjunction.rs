@@ -157,11 +157,14 @@ impl Conjunction {
     }
 
     /// The last solve's film fraction becomes the one the next step starts
-    /// from (mass-conserving film).
+    /// from (mass-conserving film), and its pressure one of the two the
+    /// next step's first solve is extrapolated from
+    /// ([`ReynoldsSolver::commit_pressure`]).
     pub fn commit_step(&mut self) {
         if let Some(mc) = self.solver.mass_conserving_mut() {
             mc.commit();
         }
+        self.solver.commit_pressure();
     }
 
     /// The film fraction the current step starts from (mass-conserving).

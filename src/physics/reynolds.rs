@@ -67,6 +67,7 @@ mod elastic;
 mod iteration;
 pub mod mass_conserving;
 mod mass_conserving_elastic;
+mod warm_start;
 
 pub use mass_conserving::MassConserving;
 
@@ -205,6 +206,20 @@ pub struct ReynoldsSolver {
     /// Residual F(p) of the last Newton assembly (interior rows).
     res: Vec<f64>,
     have_pressure: bool,
+    /// The pressure at the end of the last two committed time steps
+    /// (`commit_pressure`), how many are kept (0–2), and whether the next
+    /// solve starts from their linear extrapolation.
+    p_step: Vec<f64>,
+    p_step_prev: Vec<f64>,
+    steps_kept: u8,
+    extrapolate_next: bool,
+    /// The last rigid-surface Swift–Stieber solve's film and its scalar
+    /// data (sliding speed, edge and cavitation pressures, squeeze rate and
+    /// its slope), whether they are valid, for the tangent start of the
+    /// next solve (`tangent_start`).
+    last_h_m: Vec<f64>,
+    last_scalars: [f64; 6],
+    tangent_ok: bool,
     /// The elastic coupling, when the surfaces deform.
     elastic: Option<Box<elastic::Coupling>>,
     /// Mass-conserving cavitation (its film-fraction state), instead of
@@ -308,6 +323,13 @@ impl ReynoldsSolver {
             film_fraction: vec![1.0; n],
             res: vec![0.0; n],
             have_pressure: false,
+            p_step: vec![0.0; n],
+            p_step_prev: vec![0.0; n],
+            steps_kept: 0,
+            extrapolate_next: false,
+            last_h_m: vec![0.0; n],
+            last_scalars: [0.0; 6],
+            tangent_ok: false,
             elastic: None,
             mass_conserving: None,
         }
@@ -439,6 +461,9 @@ impl ReynoldsSolver {
     pub fn reset(&mut self) {
         self.active.iter_mut().for_each(|a| *a = false);
         self.have_pressure = false;
+        self.steps_kept = 0;
+        self.extrapolate_next = false;
+        self.tangent_ok = false;
         if let Some(c) = self.elastic.as_deref_mut() {
             c.reset();
         }
@@ -499,7 +524,12 @@ impl ReynoldsSolver {
             return r;
         }
         let warm = self.have_pressure || self.active.iter().any(|&a| a);
-        match self.solve_from_current(prob) {
+        self.warm_start(prob);
+        let r = self.solve_from_current(prob);
+        if r.is_ok() {
+            self.keep_for_tangent(prob);
+        }
+        match r {
             Ok(s) => Ok(s),
             Err(FilmError::NonPositiveFilm { node, h_m }) => {
                 Err(FilmError::NonPositiveFilm { node, h_m })

@@ -101,7 +101,7 @@ impl ReynoldsSolver {
     /// Solves the last eliminated tridiagonal system (same matrix and
     /// active set as the last pressure solve) for `rhs`, zero on the
     /// Dirichlet and cavitated rows.
-    pub(super) fn thomas_reuse(&mut self, rhs: &[f64], out: &mut [f64]) {
+    pub(in crate::physics::reynolds) fn thomas_reuse(&mut self, rhs: &[f64], out: &mut [f64]) {
         let n = self.n;
         self.dprime[0] = 0.0;
         for i in 1..n {
