@@ -5,7 +5,9 @@
 //! (the first solve of a step) changes the iterations, not the answer: the
 //! converged pressure equals a cold solve's to the rheology tolerance, and
 //! a one-update (lagged) solve from the tangent start lands closer to the
-//! converged film than one from the last pressure.
+//! converged film than one from the last pressure. And the squeeze-rate
+//! sensitivity dw_h/dq that the tangent start and the flexible ring's
+//! coupling use against finite differences.
 
 mod common_film;
 
@@ -100,4 +102,47 @@ fn step_extrapolation_changes_the_iterations_not_the_answer() {
     let d = max_rel_diff(warm.pressure_pa(), cold.pressure_pa());
     assert!(d < 1e-8, "extrapolated vs cold pressure: {d:e}");
     assert!((s.load_n_per_m / r.load_n_per_m - 1.0).abs() < 1e-8);
+}
+
+/// dw_h/dq (`FilmSummary::dload_dsqueeze`) against a central difference of
+/// converged loads in the squeeze rate (step 1e−4 of the rate: the
+/// difference's truncation error is O(step²), its round-off ~1e−9/1e−4 of
+/// the load's tolerance), and dw_h/dc at a fixed squeeze rate recovered
+/// from the tied one as dw/dc − (dq/dc) dw/dq. Tolerance 1e−4 relative.
+#[test]
+fn squeeze_sensitivity_matches_a_finite_difference() {
+    let c = 0.45e-6;
+    let h = film(c);
+    let mut solver = ReynoldsSolver::new(N, B);
+    solver.set_squeeze_sensitivity(true);
+    let base = problem(&h, c, 0.0, 0);
+    let s = solver.solve(&base).expect("solve");
+    let dq = 1e-4 * base.squeeze_m_s.abs();
+    let load_at = |extra: f64| {
+        let mut cold = ReynoldsSolver::new(N, B);
+        cold.solve(&problem(&h, c, extra, 0))
+            .expect("solve")
+            .load_n_per_m
+    };
+    let fd = (load_at(dq) - load_at(-dq)) / (2.0 * dq);
+    assert!(
+        (s.dload_dsqueeze / fd - 1.0).abs() < 1e-4,
+        "dw/dq {:e} vs difference {fd:e}",
+        s.dload_dsqueeze
+    );
+    // dw/dc at a fixed squeeze rate: the film shifted, q held.
+    let dc = 1e-4 * c;
+    let load_c = |shift: f64| {
+        let hs: Vec<f64> = h.iter().map(|v| v + shift).collect();
+        let mut p = problem(&hs, c, 0.0, 0);
+        p.squeeze_m_s = base.squeeze_m_s;
+        let mut cold = ReynoldsSolver::new(N, B);
+        cold.solve(&p).expect("solve").load_n_per_m
+    };
+    let fd_c = (load_c(dc) - load_c(-dc)) / (2.0 * dc);
+    let fixed_q = s.dload_dshift - base.dsqueeze_dshift_1_s * s.dload_dsqueeze;
+    assert!(
+        (fixed_q / fd_c - 1.0).abs() < 1e-4,
+        "dw/dc at fixed q {fixed_q:e} vs difference {fd_c:e}"
+    );
 }

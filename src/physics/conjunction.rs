@@ -134,6 +134,13 @@ impl Conjunction {
         self
     }
 
+    /// Whether the film solves also report dw_h/dq
+    /// (`FilmSummary::dload_dsqueeze`; one more tridiagonal solve each).
+    pub fn with_squeeze_sensitivity(mut self, on: bool) -> Self {
+        self.solver.set_squeeze_sensitivity(on);
+        self
+    }
+
     /// The step length the mass-conserving film's storage term uses (s);
     /// nothing for Swift–Stieber.
     pub fn set_time_step(&mut self, dt_s: f64) {

@@ -143,8 +143,14 @@ pub struct FilmProblem<'a> {
 pub struct FilmSummary {
     /// Hydrodynamic load w_h = ∫ p dx (N/m, absolute pressure).
     pub load_n_per_m: f64,
-    /// dw_h/dδ for a uniform shift δ of the film (N/m²).
+    /// dw_h/dδ for a uniform shift δ of the film (N/m²), with the squeeze
+    /// rate moving by the problem's `dsqueeze_dshift_1_s` per metre.
     pub dload_dshift: f64,
+    /// dw_h/dq for a change of the squeeze rate q alone (N·s/m²): with it a
+    /// caller whose squeeze rate moves with the clearance at another rate
+    /// r has dw_h/dδ + (r − dsqueeze_dshift) dw_h/dq. Rigid-surface
+    /// Swift–Stieber films; 0 (unknown) for the others.
+    pub dload_dsqueeze: f64,
     /// Largest pressure (Pa).
     pub p_max_pa: f64,
     /// Number of cavitated nodes.
@@ -219,6 +225,12 @@ pub struct ReynoldsSolver {
     /// next solve (`tangent_start`).
     last_h_m: Vec<f64>,
     last_scalars: [f64; 6],
+    /// dp/dq of the last rigid-surface Swift–Stieber solve (Pa·s/m),
+    /// whether it is that solve's, and whether every solve computes it
+    /// (`set_squeeze_sensitivity`; else only a tangent start that needs it).
+    sens_q: Vec<f64>,
+    sens_q_valid: bool,
+    want_squeeze_sensitivity: bool,
     tangent_ok: bool,
     /// The elastic coupling, when the surfaces deform.
     elastic: Option<Box<elastic::Coupling>>,
@@ -329,6 +341,9 @@ impl ReynoldsSolver {
             extrapolate_next: false,
             last_h_m: vec![0.0; n],
             last_scalars: [0.0; 6],
+            sens_q: vec![0.0; n],
+            sens_q_valid: false,
+            want_squeeze_sensitivity: false,
             tangent_ok: false,
             elastic: None,
             mass_conserving: None,
@@ -357,6 +372,13 @@ impl ReynoldsSolver {
                 )))
             });
         self.reset();
+    }
+
+    /// Whether every rigid-surface Swift–Stieber solve also reports
+    /// dw_h/dq (`FilmSummary::dload_dsqueeze`), at one more tridiagonal
+    /// solve each; off, it is 0.
+    pub fn set_squeeze_sensitivity(&mut self, on: bool) {
+        self.want_squeeze_sensitivity = on;
     }
 
     /// The elastic influence matrix, when the surfaces deform.

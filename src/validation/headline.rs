@@ -274,7 +274,10 @@ fn claims(c: &Campaign) -> Vec<Claim> {
             what: "Motored minimum film, (ii) against (i) (Fig. 3a)",
             seed: "rises with the flexible ring",
             ringlab: format!("{} µm against {} µm", n(f.min_h_um), n(r.min_h_um)),
-            agrees: f.min_h_um > r.min_h_um,
+            // By more than 0.1 %: ten times the ring–film coupling's
+            // tolerance (1e−4), so that two equal films (a round bore,
+            // where the flexible ring stays round) do not pass on round-off.
+            agrees: f.min_h_um > r.min_h_um * (1.0 + 1e-3),
         });
         out.push(Claim {
             what: "Motored boundary share of the friction power, (iii) (Fig. 3b)",

@@ -146,7 +146,7 @@ impl FlexibleRing {
                 dr,
                 total,
                 settled,
-            } = self.balance(applied, h, &rates);
+            } = self.balance(applied, h, &rates, dudot_du);
             let scale = self.total_len * applied.abs().max(total / self.total_len);
             let dh = if dr > 0.0 { -r / dr } else { 0.0 };
             // Keep the smallest clearance positive: it may shrink at most 5×
@@ -411,7 +411,18 @@ impl FlexibleRing {
     /// r = Σ ℓ_j (applied + elastic departure − w_j) + m' L ḧ (N), its slope
     /// with h, the films' total load (N) and whether their rheology has
     /// settled; the films' stiffness k_j as the ring's foundation.
-    fn balance(&mut self, applied: f64, h: f64, rates: &Rates) -> Residual {
+    ///
+    /// The films are solved with their squeeze rate moving with the
+    /// clearance at Newmark's ∂u̇/∂u (`dudot_du`), the rate at which a
+    /// station's own deflection moves it, so that k_j is the foundation the
+    /// ring's matrix needs. The slope of r with h is another: h moves every
+    /// squeeze rate at the clearance history's rate ∂ḣ/∂h (`rates.a`), so
+    /// each film's slope there is dw_j/dc + (rates.a − ∂u̇/∂u) dw_j/dq
+    /// (`FilmSummary::dload_dsqueeze`, 0 where a film does not give it).
+    /// With Newmark's ∂u̇/∂u = 2/Δt against BDF2's 3/(2Δt) the foundation
+    /// overstated the slope of a squeeze-dominated film by about a quarter,
+    /// and the update of h converged linearly (by about 0.2 per iteration).
+    fn balance(&mut self, applied: f64, h: f64, rates: &Rates, dudot_du: f64) -> Residual {
         let n = self.work.u.len();
         let mut r = 0.0;
         let mut dr = 0.0;
@@ -421,8 +432,12 @@ impl FlexibleRing {
             let l = &self.work.loads[j];
             let w = l.w_hydro + l.w_asperity;
             self.work.k[j] = foundation_stiffness(-(l.dw_hydro + l.dw_asperity), self.k_cap);
+            let k_h = foundation_stiffness(
+                -(l.dw_hydro + l.dw_asperity + (rates.a - dudot_du) * l.film.dload_dsqueeze),
+                self.k_cap,
+            );
             r += self.trib[j] * (applied + self.elastic_extra[j] - w);
-            dr += self.trib[j] * self.work.k[j];
+            dr += self.trib[j] * k_h;
             total += self.trib[j] * w;
             settled &= l.film.rheology_change < 1e-6;
         }

@@ -189,7 +189,8 @@ impl FlexibleRing {
         .with_mass_conserving(
             p.cavitation == crate::model::params::CavitationModel::MassConserving,
             p.oil_supply_m,
-        );
+        )
+        .with_squeeze_sensitivity(true);
         let n = model.n_stations();
         let trib = model.tributary_lengths_m().to_vec();
         let total_len: f64 = trib.iter().sum();

@@ -151,6 +151,10 @@ impl ReynoldsSolver {
         match el {
             None => {
                 summary.dload_dshift = self.sensitivity(prob, prob.h_m);
+                self.sens_q_valid = false;
+                if self.want_squeeze_sensitivity {
+                    summary.dload_dsqueeze = self.squeeze_sensitivity();
+                }
                 self.compute_film_fraction(prob, prob.h_m, p_c);
             }
             Some(c) => {

@@ -382,6 +382,7 @@ impl ReynoldsSolver {
             rheology_change: change,
             deflection_m: 0.0,
             elastic_newton_steps: 0,
+            dload_dsqueeze: 0.0,
         })
     }
 

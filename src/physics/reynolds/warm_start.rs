@@ -74,26 +74,40 @@ impl ReynoldsSolver {
         // the squeeze term's derivative, −w_i ρ_i (as in `sensitivity`).
         let extra_squeeze = new[4] - (old[4] + old[5] * shift);
         let p_c = prob.p_cav_pa.min(prob.p_top_pa).min(prob.p_bot_pa);
-        if extra_squeeze != 0.0 {
-            let mut rhs = std::mem::take(&mut self.rhs);
-            let mut dpq = std::mem::take(&mut self.p_old);
-            rhs[0] = 0.0;
-            rhs[n - 1] = 0.0;
-            for i in 1..n - 1 {
-                rhs[i] = -self.wgt[i] * self.rho[i];
-            }
-            self.thomas_reuse(&rhs, &mut dpq);
-            for ((p, &s), &q) in self.p.iter_mut().zip(&self.sens).zip(&dpq) {
-                *p = (*p + s * shift + q * extra_squeeze).max(p_c);
-            }
-            self.rhs = rhs;
-            self.p_old = dpq;
-        } else {
+        if extra_squeeze == 0.0 {
             for (p, &s) in self.p.iter_mut().zip(&self.sens) {
                 *p = (*p + s * shift).max(p_c);
             }
+            return true;
+        }
+        if !self.sens_q_valid {
+            // The last elimination is still the last solve's.
+            self.squeeze_sensitivity();
+        }
+        for ((p, &s), &q) in self.p.iter_mut().zip(&self.sens).zip(&self.sens_q) {
+            *p = (*p + s * shift + q * extra_squeeze).max(p_c);
         }
         true
+    }
+
+    /// dp/dq of the last solve into `sens_q`, and dw_h/dq = ∫ dp/dq dx: the
+    /// last elimination's system (same matrix and active set) for the
+    /// squeeze term's derivative, −w_i ρ_i (as in `sensitivity`).
+    pub(super) fn squeeze_sensitivity(&mut self) -> f64 {
+        let n = self.n;
+        let mut rhs = std::mem::take(&mut self.rhs);
+        let mut dpq = std::mem::take(&mut self.sens_q);
+        rhs[0] = 0.0;
+        rhs[n - 1] = 0.0;
+        for i in 1..n - 1 {
+            rhs[i] = -self.wgt[i] * self.rho[i];
+        }
+        self.thomas_reuse(&rhs, &mut dpq);
+        self.rhs = rhs;
+        let w = self.integrate(&dpq);
+        self.sens_q = dpq;
+        self.sens_q_valid = true;
+        w
     }
 
     /// Sets the start of the next rigid-surface solve: the extrapolation
