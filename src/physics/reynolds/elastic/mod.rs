@@ -5,23 +5,21 @@
 //! # Equations
 //!
 //! ```text
-//! δ_i = (1/E') Σ_j G_ij q_j        (δ(x_i) − δ(x_apex), plane-strain half-spaces)
-//! h_i = h_m,i + s (δ_i − δ_k) − (h_m,k − min h_m),   k = argmin (h_m + s δ)
+//! δ_i = (1/E') Σ_j G_ij q_j ≥ 0    (plane-strain half-spaces, datum at L = b)
+//! h_i = c + h_s,i + s δ_i
 //! q   = max(p − p_ref, 0) + p_a(h),   p_ref = min(P_top, P_bot)
 //! ```
 //!
 //! with G the influence matrix of the half-space kernel ([`ElasticFilm`],
-//! Johnson, *Contact Mechanics*, §2.2), h_m = c + h_s the undeformed film
-//! and s ∈ [0, 1] the compliance blend below. The additive constant of δ
-//! is taken into the clearance so that **the smallest film stays c** (the
-//! film at the profile's apex for rigid surfaces, where both coincide).
-//! Not the film at the apex: under load the contact flattens and the apex
-//! film is no longer the thinnest (a squeeze film forms a dimple; a
-//! sliding one its exit constriction); computed along a load sweep the apex
-//! film passes through a minimum and thickens again (an 81-node ring film
-//! at 0.146 m/s and a fixed squeeze rate: 1.03e−7 m at ≈ 7.5 kN/m), so a
-//! given apex film would carry two loads or none, while the smallest film
-//! falls with the load far further. The deforming pressure q is
+//! Johnson, *Contact Mechanics*, §2.2): δ is the approach of each surface
+//! point to the points a face width b from the load, which move with the
+//! bodies. The clearance c is **the rigid-body approach** of the
+//! undeformed surfaces (a rigid film's clearance; negative where only the
+//! deflection keeps the film open), h_s the face profile, h_m = c + h_s
+//! the undeformed film and s ∈ [0, 1] the compliance blend below. So
+//! defined, c keeps falling as the load rises, also in a heavily loaded
+//! contact whose smallest film hardly changes with the load (docs/model.md
+//! §12.3). The deforming pressure q is
 //! - the film pressure in excess of the lower edge pressure (the elastic
 //!   pressure reference): the gas at min(P_top, P_bot) surrounds the ring
 //!   and loads the liner beyond the face too, and a uniform load on a
@@ -33,7 +31,7 @@
 //!   deform the surfaces too (load sharing).
 //!
 //! The squeeze term keeps the uniform ∂h/∂t of the clearance: the rate of
-//! change of the deflection relative to the thinnest node is neglected
+//! change of the deflection is neglected
 //! (quasi-static deflection).
 //!
 //! # When the deflection is negligible
@@ -72,19 +70,18 @@
 //! & Hamrock, 1986, J. Tribol. 108:411–420, for line contacts):
 //!
 //! ```text
-//! J = ∂F/∂p + (∂F/∂h) (dh/dp),   dh/dp = (I − C G̃ Q_h)⁻¹ C G̃ Q_p,   C = s/E'
+//! J = ∂F/∂p + (∂F/∂h) (dh/dp),   dh/dp = (I − C G Q_h)⁻¹ C G Q_p,   C = s/E'
 //! ```
 //!
 //! ∂F/∂p the tridiagonal Newton matrix of the rigid solver (piezo-viscous
-//! and compressibility slopes included), ∂F/∂h tridiagonal, G̃ = G − 1 G_k
-//! (the deflection relative to the thinnest node k, held within one Newton
-//! solve so that its equations stay smooth, and the solve repeated should
-//! the thinnest node have moved), Q_p = diag(1 if p_j > p_ref), Q_h =
+//! and compressibility slopes included), ∂F/∂h tridiagonal,
+//! Q_p = diag(1 if p_j > p_ref), Q_h =
 //! diag(dp_a/dh) ≤ 0 (only the asperity-contact nodes: a small dense block).
 //! Cavitation is the complementarity p ≥ p_c, F ≥ 0, (p − p_c) F = 0,
 //! solved by semismooth Newton on Φ_i = min(p_i − p_c, F_i/d_i) (d_i the
-//! node's Poiseuille conductance, held along the step, which gives F
-//! pressure units): each step fixes p = p_c where p − p_c ≤ F/d and solves
+//! larger of the node's Poiseuille conductance and |J_ii|, held along the
+//! step, which gives F pressure units and keeps its weight where the
+//! Poiseuille flow vanishes in a contact): each step fixes p = p_c where p − p_c ≤ F/d and solves
 //! the dense system on the other nodes (faer's partial-pivot LU), with a
 //! backtracking line search on ½|Φ|² that also keeps the film positive.
 //!
@@ -107,18 +104,17 @@
 //! clearance, on a branch where dw/dc > 0; a clearance-driven force balance
 //! cannot use that branch, a load-prescribed solve can.
 //!
-//! Limit: the wedge term keeps the rigid solver's central differences. In a
-//! contact where the Poiseuille flow vanishes (Hertz pressure ≳ 0.4 GPa
-//! for the EHL line contact of `tests/ehl_pan_hamrock.rs`) they decouple
-//! neighbouring nodes and the Newton iteration stalls; such films are
-//! reported as having no finite solution. Venner & Lubrecht's second-order
-//! upstream scheme would remove the limit (not done: it changes the rigid
-//! results).
+//! The wedge term's face flux is upwinded with the weight of the
+//! compliance blend (`ReynoldsSolver::assemble`): central differences,
+//! the rigid solver's exactly, where the film is rigid; first-order
+//! upwind on deforming surfaces, where central differences would decouple
+//! neighbouring nodes in a contact without Poiseuille flow and stall the
+//! Newton iteration (Venner & Lubrecht, §5.3).
 //!
 //! # Sensitivity
 //!
 //! dw_h/dc of the coupled system: J dp = −∂F/∂c with the film's own change
-//! dh/dc = (I − C G̃ Q_h)⁻¹ 1 + (dh/dp) dp (dense: the LU of the last,
+//! dh/dc = (I − C G Q_h)⁻¹ 1 + (dh/dp) dp (dense: the LU of the last,
 //! converged, step; Picard: the same linear system by fixed-point
 //! iteration with the tridiagonal matrix). A lagged weak solve holds the
 //! deflection instead (an O(r) error of the slope, r < 5 %, which the
