@@ -66,7 +66,7 @@
 //!
 //! # Sources
 //!
-//! Lang's curved-beam equations as printed in the seed (its ref. [50]) for
+//! Lang's curved-beam equations as printed in the seed (its ref. \[50\]) for
 //! eqs. 24–25; Hoppe (1871), as in Love's *Mathematical Theory of
 //! Elasticity*, for the ring frequencies; Newmark (1959) and Hughes, *The
 //! Finite Element Method*, for the average-acceleration rule; inertia relief as in NASTRAN
