@@ -18,6 +18,8 @@
 //! on the load there, so at a fixed clearance the load is too sensitive to
 //! it for a bracket to be useful.
 
+mod common_film;
+
 use ringlab::physics::lubricant::{Lubricant, RheologyAt};
 use ringlab::physics::reynolds::{FilmProblem, ReynoldsSolver};
 use std::f64::consts::PI;
@@ -101,12 +103,7 @@ fn slow_heavy_contact_is_hertzian() {
     // δ(0) = (2 w'/(π E')) (ln(2L/a) + ½) (Johnson §2.2 with
     // ∫ √(1 − t²) ln|t| dt = −(π/2)(ln 2 + ½) over [−1, 1]); within 2 %
     // (the pressure's own 5 % tolerance enters δ(0) diluted by the log).
-    let h_min = s
-        .deformed_film_m()
-        .expect("elastic")
-        .iter()
-        .copied()
-        .fold(f64::INFINITY, f64::min);
+    let h_min = common_film::min_deformed_film(&s);
     let l = x[n - 1] - x[0];
     let approach = 2.0 * w / (PI * E) * ((2.0 * l / a_h).ln() + 0.5);
     let ec = (h_min - c) / approach - 1.0;

@@ -29,6 +29,8 @@
 //! *Multilevel Methods in Lubrication*, ch. 5, use an upstream scheme
 //! there), and the Newton iteration stalls.
 
+mod common_film;
+
 use ringlab::physics::lubricant::Lubricant;
 use ringlab::physics::reynolds::{FilmProblem, ReynoldsSolver};
 use std::f64::consts::PI;
@@ -121,12 +123,7 @@ fn min_film(w_dim: f64, u_dim: f64, n: usize) -> (f64, f64) {
         .expect("load-prescribed EHL film");
     assert!(s.pressure_pa().iter().all(|p| p.is_finite()));
     assert!(((film.load_n_per_m - PA * width) / w - 1.0).abs() < 1e-9);
-    let h_min = s
-        .deformed_film_m()
-        .expect("elastic")
-        .iter()
-        .copied()
-        .fold(f64::INFINITY, f64::min);
+    let h_min = common_film::min_deformed_film(&s);
     (h_min, fit)
 }
 

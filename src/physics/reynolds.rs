@@ -138,6 +138,14 @@ pub struct FilmProblem<'a> {
     pub rheology_iterations: usize,
 }
 
+impl FilmProblem<'_> {
+    /// The effective cavitation pressure min(p_cav, p_top, p_bot) (Pa,
+    /// absolute): a film cannot hold its pressure above an edge's.
+    pub fn effective_cavitation_pa(&self) -> f64 {
+        self.p_cav_pa.min(self.p_top_pa).min(self.p_bot_pa)
+    }
+}
+
 /// Scalar results of a film solve, per unit circumferential length.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct FilmSummary {
@@ -611,7 +619,7 @@ impl ReynoldsSolver {
 
     fn solve_from_current(&mut self, prob: &FilmProblem<'_>) -> Result<FilmSummary, FilmError> {
         self.check_film(prob.h_m)?;
-        let p_c = prob.p_cav_pa.min(prob.p_top_pa).min(prob.p_bot_pa);
+        let p_c = prob.effective_cavitation_pa();
         let scale = prob.p_top_pa.abs().max(prob.p_bot_pa.abs()).max(1.0);
         self.start_pressure(prob);
         match self.elastic.take() {

@@ -2,7 +2,7 @@
 #![allow(dead_code)]
 
 use ringlab::physics::lubricant::{Lubricant, RheologyAt};
-use ringlab::physics::reynolds::FilmProblem;
+use ringlab::physics::reynolds::{FilmProblem, ReynoldsSolver};
 
 /// An oil at its reference state: η = 10 mPa·s exactly at ambient pressure.
 pub fn rheology() -> RheologyAt {
@@ -38,4 +38,14 @@ pub fn problem<'a>(
         piezo: false,
         rheology_iterations: 0,
     }
+}
+
+/// The smallest deformed film of the last solve (m); the solver must have
+/// elastic surfaces.
+pub fn min_deformed_film(s: &ReynoldsSolver) -> f64 {
+    s.deformed_film_m()
+        .expect("elastic surfaces")
+        .iter()
+        .copied()
+        .fold(f64::INFINITY, f64::min)
 }

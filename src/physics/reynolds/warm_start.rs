@@ -73,7 +73,7 @@ impl ReynoldsSolver {
         // pressure response dp/dq solves the last elimination's system for
         // the squeeze term's derivative, −w_i ρ_i (as in `sensitivity`).
         let extra_squeeze = new[4] - (old[4] + old[5] * shift);
-        let p_c = prob.p_cav_pa.min(prob.p_top_pa).min(prob.p_bot_pa);
+        let p_c = prob.effective_cavitation_pa();
         if extra_squeeze == 0.0 {
             for (p, &s) in self.p.iter_mut().zip(&self.sens) {
                 *p = (*p + s * shift).max(p_c);
@@ -117,7 +117,7 @@ impl ReynoldsSolver {
             return;
         }
         if std::mem::take(&mut self.extrapolate_next) && self.have_pressure {
-            let p_c = prob.p_cav_pa.min(prob.p_top_pa).min(prob.p_bot_pa);
+            let p_c = prob.effective_cavitation_pa();
             for ((p, &a), &b) in self.p.iter_mut().zip(&self.p_step).zip(&self.p_step_prev) {
                 *p = (2.0 * a - b).max(p_c);
             }

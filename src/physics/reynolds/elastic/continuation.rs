@@ -167,7 +167,7 @@ impl ReynoldsSolver {
         c: &mut Coupling,
         load: f64,
     ) -> Result<(FilmSummary, f64), FilmError> {
-        let p_c = prob.p_cav_pa.min(prob.p_top_pa).min(prob.p_bot_pa);
+        let p_c = prob.effective_cavitation_pa();
         let scale = prob.p_top_pa.abs().max(prob.p_bot_pa.abs()).max(1.0);
         let c_given = min_film(prob.h_m);
         let mut steps = 0;
