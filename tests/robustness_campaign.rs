@@ -21,7 +21,7 @@
 //! `RINGLAB_CAMPAIGN_SEED` change the count and the seed).
 
 use rayon::prelude::*;
-use ringlab::model::solve;
+use ringlab::model::{solve, CycleStepper};
 use ringlab::validation::robustness::{case, Case};
 use std::path::Path;
 
@@ -112,4 +112,24 @@ fn cases_are_a_pure_function_of_seed_and_index() {
     pairs.sort();
     pairs.dedup();
     assert_eq!(pairs.len(), 15);
+}
+
+/// Case 0 (the rigid ring, motored, orders 2/3/4 of 18.3/10.9/4.8 µm) lands
+/// from the start clearance onto the bore's high spot within the first
+/// steps: 20 µm at the tightest station, then 8.3, 2.2 and 0.6 µm. Its
+/// second step used to be predicted by a log extrapolation of h_m, which on
+/// this bore (h_m = c_min + 30 µm) put the tightest station at −0.7 µm
+/// (floored to 10 nm), where the film has no finite pressure, and the run
+/// stopped at −269.9°. The prediction now extrapolates the smallest
+/// clearance (`History::predict_shifted`): the first 90 steps (to the
+/// intake's BDC) run.
+#[test]
+fn a_rigid_ring_lands_on_a_heavily_distorted_bore() {
+    let p = case(SEED, 0).params(presets_dir()).expect("case 0");
+    let mut s = CycleStepper::new(p).expect("stepper");
+    for i in 0..90 {
+        if let Err(e) = s.step() {
+            panic!("step {i}: {e}");
+        }
+    }
 }

@@ -103,6 +103,23 @@ impl History {
         [self.h1, self.h2, self.h3].into_iter().flatten().collect()
     }
 
+    /// [`History::predict`] of the values shifted by `offset` (m), the
+    /// shift taken off again: the extrapolation of a clearance measured
+    /// from elsewhere. A distorted bore's ring has h_m = c_min − offset,
+    /// offset the (negative) bore gap at its tightest station: h_m is then
+    /// dominated by the bore, and a relative (log) extrapolation of h_m
+    /// would move c_min by a multiple of itself; extrapolated as c_min it
+    /// moves by at most a factor 2.
+    pub fn predict_shifted(&self, offset: f64) -> Option<f64> {
+        let shifted = History {
+            h1: self.h1.map(|h| h + offset),
+            h2: self.h2.map(|h| h + offset),
+            h3: self.h3.map(|h| h + offset),
+            ..*self
+        };
+        shifted.predict().map(|c| c - offset)
+    }
+
     /// A first-guess extrapolation of the next value (as if the steps were
     /// equal).
     pub fn predict(&self) -> Option<f64> {
@@ -138,6 +155,24 @@ impl History {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A distorted bore's ring: h_m = c_min − offset with offset = −30 µm,
+    /// c_min 20 → 8.26 µm over the last two steps. The log extrapolation of
+    /// h_m itself predicts h_m = 29.6 µm, c_min = −0.4 µm (no film); as
+    /// c_min it falls by at most a factor 2.
+    #[test]
+    fn the_shifted_prediction_extrapolates_the_smallest_clearance() {
+        let offset = -30e-6;
+        let mut h = History::default();
+        h.push(20e-6 - offset, 1e-4);
+        h.push(8.26e-6 - offset, 1e-4);
+        let plain = h.predict().expect("prediction") + offset;
+        assert!(plain < 0.0, "plain {plain}");
+        let c = h.predict_shifted(offset).expect("prediction") + offset;
+        assert!((0.499 * 8.26e-6..8.26e-6).contains(&c), "shifted {c}");
+        // Without an offset it is the plain prediction.
+        assert_eq!(h.predict_shifted(0.0), h.predict());
+    }
 
     /// The variable-step BDF2 rates are exact for a quadratic h(t), the
     /// uniform ones their ω = 1 case.

@@ -20,6 +20,23 @@ struct StepStart {
     h: f64,
 }
 
+/// Where a step that did not converge ended (for its error).
+struct StepEnd {
+    /// The last iterate's h_m (m).
+    h: f64,
+    /// The clearance bracket of the smallest clearance (m).
+    bracket: (Option<f64>, Option<f64>),
+    /// Whether the bracket ever collapsed onto a film with no finite
+    /// pressure.
+    capacity_seen: bool,
+    /// The last iterate's film failure, if it had one.
+    last_film_failure: Option<String>,
+    /// The last residuals: balance, load change, deflection change.
+    last_residuals: (f64, f64, f64),
+    /// Iterations used.
+    iterations: u32,
+}
+
 /// The global balance of an iterate (phase 4).
 struct Residual {
     /// Residual (N), outward positive.
@@ -83,6 +100,10 @@ impl FlexibleRing {
         // or the residuals (formatted only should the step fail).
         let mut last_film_failure: Option<String> = None;
         let mut last_residuals = (f64::NAN, f64::NAN, f64::NAN);
+        // Whether the bracket ever collapsed onto a film with no finite
+        // pressure: the root lies where the film has none (the load
+        // capacity), also if later iterates (a shape still moving) wander.
+        let mut capacity_seen = false;
         // ∂u̇/∂u of Newmark's velocity update: the same for every station.
         let dudot_du = self.modal.newmark_velocity(dt, 0.0, 0.0, 0.0, 0.0).1;
         for it in 1..=MAX_COUPLING_ITERATIONS {
@@ -113,11 +134,26 @@ impl FlexibleRing {
                         if bracket.0.is_none_or(|lo| c_fail > lo) {
                             bracket.0 = Some(c_fail);
                         }
-                        if let (Some(lo), Some(hi)) = bracket {
-                            if lo < hi {
+                        if matches!(bracket, (Some(lo), Some(hi)) if hi - lo <= 1e-6 * hi) {
+                            capacity_seen = true;
+                        }
+                        match bracket {
+                            (Some(lo), Some(hi)) if lo < hi => {
                                 h = (lo * hi).sqrt() - offset;
                                 continue;
                             }
+                            // No upper bound yet: the root lies above this
+                            // failure, and above the last good iterate too
+                            // if that one was no larger (a lagged rheology's
+                            // film may solve where the converged one has no
+                            // finite pressure): grow the smallest clearance.
+                            (Some(lo), None)
+                                if last_good.is_none_or(|h_ok| h_ok + offset <= lo) =>
+                            {
+                                h = 2.0 * lo - offset;
+                                continue;
+                            }
+                            _ => {}
                         }
                     }
                     match last_good {
@@ -260,11 +296,14 @@ impl FlexibleRing {
         if !converged {
             return Err(self.step_failure(
                 ctx,
-                h,
-                bracket,
-                last_film_failure,
-                last_residuals,
-                iterations,
+                &StepEnd {
+                    h,
+                    bracket,
+                    capacity_seen,
+                    last_film_failure,
+                    last_residuals,
+                    iterations,
+                },
             ));
         }
         self.accept_step(ctx, h, applied, iterations, frame);
@@ -300,7 +339,6 @@ impl FlexibleRing {
         // The whole ring's load on the station with the shortest arc.
         let min_trib = self.trib.iter().copied().fold(f64::INFINITY, f64::min);
         self.approach_m = self.rc.approach_per_load * applied.abs() * self.total_len / min_trib;
-        let mut h = self.history.predict().unwrap_or(START_CLEARANCE_M);
         self.modal
             .radial_displacement_into(&self.state, &mut self.work.u_old)
             .map_err(SolveError::Ring)?;
@@ -316,9 +354,16 @@ impl FlexibleRing {
         for j in 0..n {
             self.work.u[j] = self.work.u_old[j] + dt * self.work.udot_old[j];
         }
-        // Start from a clearance that leaves a film at the tightest station.
+        // The predicted clearance, extrapolated as the smallest one
+        // (`History::predict_shifted`), and at least one that leaves a film
+        // at the tightest station.
         let ubar0 = self.mean(&self.work.u);
-        h = h.max(1e-8 - offset_of(&self.bore_gap, &self.work.u, ubar0));
+        let offset = offset_of(&self.bore_gap, &self.work.u, ubar0);
+        let h = self
+            .history
+            .predict_shifted(offset + self.approach_m)
+            .unwrap_or(START_CLEARANCE_M)
+            .max(1e-8 - offset);
         Ok(StepStart {
             dt,
             rates,
@@ -572,17 +617,18 @@ impl FlexibleRing {
 
     /// Why a step did not converge: out of load capacity where the
     /// balance's root lies where the film has no finite pressure (bracket
-    /// collapsed onto a film failure, or film failures to the end), else
+    /// collapsed onto a film failure at any iteration, `capacity_seen`, or
+    /// film failures to the end), else
     /// the coupling's last residuals.
-    fn step_failure(
-        &self,
-        ctx: &StepContext,
-        h: f64,
-        bracket: (Option<f64>, Option<f64>),
-        last_film_failure: Option<String>,
-        last_residuals: (f64, f64, f64),
-        iterations: u32,
-    ) -> SolveError {
+    fn step_failure(&self, ctx: &StepContext, end: &StepEnd) -> SolveError {
+        let StepEnd {
+            h,
+            bracket,
+            capacity_seen,
+            ref last_film_failure,
+            last_residuals,
+            iterations,
+        } = *end;
         let n = self.work.u.len();
         // Out of load capacity: the balance's root lies where the
         // film has no finite pressure (bracket collapsed onto a film
@@ -608,7 +654,10 @@ impl FlexibleRing {
                 unbalanced: last_residuals.0,
             };
         }
-        if last_film_failure.is_some() || (collapsed && last_residuals.0 > self.jump_accept) {
+        if last_film_failure.is_some()
+            || capacity_seen
+            || (collapsed && last_residuals.0 > self.jump_accept)
+        {
             let (j_tight, mut c_tight) = tightest;
             // With elastic surfaces the clearance is the rigid-body approach
             // (it may be negative): report the station's deformed film.
