@@ -63,7 +63,21 @@ fn state(c: f64, u: f64, c0: f64, v0: f64) -> StationState {
 }
 
 fn check(label: &str, c: f64, u: f64, c0: f64, v0: f64, dense: bool) {
+    check_after(label, &[], c, u, c0, v0, dense)
+}
+
+/// `check` after committed steps at the clearances `history` (1° steps at
+/// 4000 rpm): the deflection's rate then enters the squeeze term
+/// (docs/model.md §12.3), and with it the slopes' terms for it.
+fn check_after(label: &str, history: &[f64], c: f64, u: f64, c0: f64, v0: f64, dense: bool) {
     let mut cj = conj();
+    let dt = 1.0 / (6.0 * 4000.0);
+    for &ch in history {
+        cj.set_time_step(dt);
+        cj.loads(&state(ch, u, ch, v0)).expect("history film");
+        cj.commit_step();
+    }
+    cj.set_time_step(dt);
     let l = cj.loads(&state(c, u, c0, v0)).expect("film");
     println!(
         "{label}: w_h {:.5e} N/m, w_a {:.4e} N/m, deflection {:.3e} m, Newton steps {}",
@@ -93,4 +107,20 @@ fn load_slopes_match_finite_differences_weak_coupling() {
 #[test]
 fn load_slopes_match_finite_differences_strong_coupling() {
     check("strong (dense Newton)", 5e-7, 10.0, 5e-7, -1e-4, true);
+}
+
+#[test]
+fn load_slopes_match_finite_differences_with_the_deflection_rate() {
+    // Two committed steps at thicker films (less load, less deflection):
+    // the deflection grows into this step, BDF2.
+    check_after(
+        "strong, deflection rate",
+        &[5.3e-7, 5.15e-7],
+        5e-7,
+        10.0,
+        5e-7,
+        -1e-4,
+        true,
+    );
+    check_after("weak, deflection rate", &[8.4e-7, 8.2e-7], 8e-7, 3.0, 8e-7, -1e-4, false);
 }

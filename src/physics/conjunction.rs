@@ -144,6 +144,7 @@ impl Conjunction {
     /// The step length the mass-conserving film's storage term uses (s);
     /// nothing for Swift–Stieber.
     pub fn set_time_step(&mut self, dt_s: f64) {
+        self.solver.set_time_step(dt_s);
         if let Some(mc) = self.solver.mass_conserving_mut() {
             mc.dt_s = dt_s;
         }
@@ -171,6 +172,7 @@ impl Conjunction {
         if let Some(mc) = self.solver.mass_conserving_mut() {
             mc.commit();
         }
+        self.solver.commit_deformation();
         self.solver.commit_pressure();
     }
 

@@ -63,6 +63,7 @@
 //! [`super::elastic_film`] for the influence matrix). Without it the solver
 //! is exactly the rigid-surface one described above.
 
+mod deformation_rate;
 mod elastic;
 mod iteration;
 pub mod mass_conserving;
@@ -240,6 +241,9 @@ pub struct ReynoldsSolver {
     sens_q_valid: bool,
     want_squeeze_sensitivity: bool,
     tangent_ok: bool,
+    /// The deflection's committed history for its rate in the squeeze
+    /// term (elastic surfaces, `deformation_rate`).
+    deformation: deformation_rate::DeformationRate,
     /// The elastic coupling, when the surfaces deform.
     elastic: Option<Box<elastic::Coupling>>,
     /// Mass-conserving cavitation (its film-fraction state), instead of
@@ -345,6 +349,7 @@ impl ReynoldsSolver {
             have_pressure: false,
             p_step: vec![0.0; n],
             p_step_prev: vec![0.0; n],
+            deformation: Default::default(),
             steps_kept: 0,
             extrapolate_next: false,
             last_h_m: vec![0.0; n],
@@ -379,6 +384,7 @@ impl ReynoldsSolver {
                     &self.x, apex_node, e, asperity,
                 )))
             });
+        self.update_deformation_use();
         self.reset();
     }
 
@@ -451,6 +457,7 @@ impl ReynoldsSolver {
     /// deforms (`mass_conserving_elastic`).
     pub fn set_mass_conserving(&mut self, on: bool, supply_m: Option<f64>) {
         self.mass_conserving = on.then(|| Box::new(MassConserving::new(self.n, supply_m)));
+        self.update_deformation_use();
     }
 
     /// The nodes of a starved inlet's partly filled zone (the cavitated
@@ -494,6 +501,7 @@ impl ReynoldsSolver {
         self.steps_kept = 0;
         self.extrapolate_next = false;
         self.tangent_ok = false;
+        self.deformation.reset();
         if let Some(c) = self.elastic.as_deref_mut() {
             c.reset();
         }

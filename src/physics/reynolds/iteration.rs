@@ -268,18 +268,26 @@ impl ReynoldsSolver {
             }
             (dl, dr)
         };
+        let a_def = self.deformation_rate_1_s();
         for i in 1..self.n - 1 {
             let km = self.k_half[i - 1];
             let kp = self.k_half[i];
             let vol = self.wgt[i];
+            // The film's local rate: the clearance's plus the deflection's
+            // (`deformation_rate`; 0 for rigid surfaces).
+            let squeeze = if a_def == 0.0 {
+                prob.squeeze_m_s
+            } else {
+                prob.squeeze_m_s + self.deformation_rate_at(i, h[i], prob.h_m[i])
+            };
             let rhs = -u2 * (self.couette_half[i] - self.couette_half[i - 1])
-                - vol * self.rho[i] * prob.squeeze_m_s;
+                - vol * self.rho[i] * squeeze;
             if newton {
                 let p = &self.p;
                 let (dm_l, dm_r) = dflux(self, i - 1);
                 let (dp_l, dp_r) = dflux(self, i);
                 let drhs_l = u2 * dm_l;
-                let drhs_c = -u2 * (dp_l - dm_r) - vol * self.drho[i] * prob.squeeze_m_s;
+                let drhs_c = -u2 * (dp_l - dm_r) - vol * self.drho[i] * squeeze;
                 let drhs_r = -u2 * dp_r;
                 let a = self.k_left[i - 1] * (p[i] - p[i - 1]) - km - drhs_l;
                 let b = self.k_right[i - 1] * (p[i] - p[i - 1])

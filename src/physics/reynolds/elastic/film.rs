@@ -87,6 +87,13 @@ impl Coupling {
         }
     }
 
+    /// The deflection in use at each node, s δ_i (m; 0 where the film is
+    /// rigid).
+    pub(in crate::physics::reynolds) fn deflection_in_use(&self) -> impl Iterator<Item = f64> + '_ {
+        let s = if self.skipped { 0.0 } else { self.blend };
+        self.delta.iter().map(move |&v| s * v)
+    }
+
     /// Whether the last refresh left the film rigid.
     pub(in crate::physics::reynolds) fn skipped(&self) -> bool {
         self.skipped

@@ -14,6 +14,7 @@ impl ReynoldsSolver {
         let u2 = 0.5 * prob.sliding_m_s;
         let p = &self.p;
         let w = self.wedge_upwind;
+        let a_def = self.deformation_rate_1_s();
         for i in 1..self.n - 1 {
             let hm = 0.5 * (h[i - 1] + h[i]);
             let hp = 0.5 * (h[i] + h[i + 1]);
@@ -37,6 +38,8 @@ impl ReynoldsSolver {
                 c.br[i] += w * u2 * rr;
             }
             c.dscale[i] = km + kp;
+            // The deflection's rate in the squeeze term (`deformation_rate`).
+            c.bc[i] += self.wgt[i] * r0 * a_def;
         }
     }
 
@@ -144,6 +147,9 @@ impl ReynoldsSolver {
         for _ in 0..max_steps {
             *steps += 1;
             let squeeze_slope = prob.dsqueeze_dshift_1_s;
+            // ∂F/∂c at a fixed film: the deflection d = h − c − h_s falls
+            // as c rises (`deformation_rate`).
+            let a_def = self.deformation_rate_1_s();
             let pr = FilmProblem {
                 h_m: h0s,
                 squeeze_m_s: prob.squeeze_m_s + squeeze_slope * shift,
@@ -238,7 +244,7 @@ impl ReynoldsSolver {
                     mat[fi * mb + m] = c.bl[i] * x[i - 1]
                         + c.bc[i] * x[i]
                         + c.br[i] * x[i + 1]
-                        + self.wgt[i] * self.rho[i] * squeeze_slope;
+                        + self.wgt[i] * self.rho[i] * (squeeze_slope - a_def);
                 }
                 for (fj, &j) in c.free.iter().enumerate() {
                     mat[m * mb + fj] = self.wgt[j];

@@ -20,12 +20,14 @@ impl ReynoldsSolver {
         }
         let x = std::mem::take(&mut c.xs);
         let m = c.free.len();
+        // ∂F/∂c at a fixed film (`deformation_rate`).
+        let a_def = self.deformation_rate_1_s();
         let mut rhs = std::mem::take(&mut c.work2);
         for (fi, &i) in c.free.iter().enumerate() {
             rhs[fi] = -(c.bl[i] * x[i - 1]
                 + c.bc[i] * x[i]
                 + c.br[i] * x[i + 1]
-                + self.wgt[i] * self.rho[i] * prob.dsqueeze_dshift_1_s);
+                + self.wgt[i] * self.rho[i] * (prob.dsqueeze_dshift_1_s - a_def));
         }
         c.lu.solve_transposed(&mut rhs[..m]);
         c.dp.iter_mut().for_each(|v| *v = 0.0);
@@ -57,6 +59,7 @@ impl ReynoldsSolver {
         c.h = h;
         let inv_e = c.blend / c.film.composite_modulus_pa();
         let asp = c.film.asperity().copied();
+        let a_def = self.deformation_rate_1_s();
         let mut x = vec![1.0; n];
         let mut dp = vec![0.0; n];
         let mut rhs = vec![0.0; n];
@@ -66,7 +69,7 @@ impl ReynoldsSolver {
                 rhs[i] = -(c.bl[i] * x[i - 1]
                     + c.bc[i] * x[i]
                     + c.br[i] * x[i + 1]
-                    + self.wgt[i] * self.rho[i] * prob.dsqueeze_dshift_1_s);
+                    + self.wgt[i] * self.rho[i] * (prob.dsqueeze_dshift_1_s - a_def));
             }
             self.thomas_reuse(&rhs, &mut dp);
             load = self.integrate(&dp);

@@ -1,0 +1,198 @@
+//! The rate of change of the surfaces' local deflection in the squeeze
+//! term (elastic surfaces; docs/model.md §12.3).
+//!
+//! With elastic surfaces the film is h_i = c + h_s,i + d_i, d_i = s δ_i the
+//! (blended) deflection, so the film's local rate of change is
+//!
+//! ```text
+//! ∂h_i/∂t = ċ + ∂d_i/∂t,   ∂d_i/∂t = a d_i + (b₁ d_i,n + b₂ d_i,n−1)
+//! ```
+//!
+//! with ċ the clearance's squeeze rate (`FilmProblem::squeeze_m_s`) and the
+//! deflection's rate from the last two committed steps by the same
+//! backward difference as the clearance (`model::history`): BDF2 with
+//! variable steps (w = Δt/Δt_n),
+//! a = (1 + 2w)/((1 + w)Δt), b₁ = −(1 + w)/Δt, b₂ = w²/((1 + w)Δt);
+//! BDF1 (a = 1/Δt, b₁ = −1/Δt) with one committed step, and none (a
+//! quasi-static first step) without. In a heavily loaded contact the
+//! clearance c falls as the load rises while the film itself hardly
+//! thins (the deflection grows instead): without ∂d/∂t the squeeze term
+//! would see the whole approach ċ as a thinning film.
+//!
+//! In the Newton system ∂F_i/∂h_i gains V_i ρ_i a (through the film, which
+//! moves with the pressure by dh/dp) and ∂F_i/∂c at fixed film loses it
+//! (d = h − c − h_s). Rigid surfaces: d ≡ 0 and nothing changes. The
+//! mass-conserving film keeps the clearance's uniform rate (its own
+//! time discretisation; not coupled to the deflection's history).
+
+use super::ReynoldsSolver;
+
+/// The committed deflections and the current step's coefficients.
+#[derive(Debug, Clone, Default)]
+pub(super) struct DeformationRate {
+    /// d of the last committed step and of the one before (m).
+    d_n: Vec<f64>,
+    d_nm1: Vec<f64>,
+    /// How many committed steps are kept (0–2).
+    kept: u8,
+    /// Whether the rate enters the squeeze term: elastic surfaces with the
+    /// Swift–Stieber film (`ReynoldsSolver::update_deformation_use`).
+    pub(super) enabled: bool,
+    /// Length of the last committed step and of the current one (s).
+    dt_n_s: f64,
+    dt_s: f64,
+    /// a of the current step (1/s), 0 while no step is kept.
+    pub(super) a_1_s: f64,
+    /// b₁ d_n + b₂ d_(n−1) of the current step (m/s).
+    pub(super) history_m_s: Vec<f64>,
+}
+
+impl DeformationRate {
+    /// Coefficients of the current step of length `dt_s`.
+    pub(super) fn set_time_step(&mut self, dt_s: f64) {
+        self.dt_s = dt_s;
+        let n = self.d_n.len();
+        self.history_m_s.resize(n, 0.0);
+        match self.kept {
+            0 => {
+                self.a_1_s = 0.0;
+                self.history_m_s.iter_mut().for_each(|v| *v = 0.0);
+            }
+            1 => {
+                self.a_1_s = 1.0 / dt_s;
+                for (h, d) in self.history_m_s.iter_mut().zip(&self.d_n) {
+                    *h = -d / dt_s;
+                }
+            }
+            _ => {
+                let w = dt_s / self.dt_n_s;
+                self.a_1_s = (1.0 + 2.0 * w) / ((1.0 + w) * dt_s);
+                let b1 = -(1.0 + w) / dt_s;
+                let b2 = w * w / ((1.0 + w) * dt_s);
+                for i in 0..n {
+                    self.history_m_s[i] = b1 * self.d_n[i] + b2 * self.d_nm1[i];
+                }
+            }
+        }
+    }
+
+    /// Commits the step's deflection `d` (m).
+    pub(super) fn commit(&mut self, d: impl Iterator<Item = f64>) {
+        std::mem::swap(&mut self.d_n, &mut self.d_nm1);
+        self.d_n.clear();
+        self.d_n.extend(d);
+        if self.d_nm1.len() != self.d_n.len() {
+            self.kept = 0;
+        }
+        self.kept = (self.kept + 1).min(2);
+        self.dt_n_s = self.dt_s;
+        // Until the next step's length is known, the next step as long.
+        self.set_time_step(self.dt_s);
+    }
+
+    /// Forgets the history (a new film, a restart).
+    pub(super) fn reset(&mut self) {
+        self.kept = 0;
+        self.a_1_s = 0.0;
+        self.history_m_s.iter_mut().for_each(|v| *v = 0.0);
+    }
+}
+
+impl ReynoldsSolver {
+    /// a (1/s) of the deflection's rate where it enters the squeeze term:
+    /// elastic Swift–Stieber films only (0 otherwise).
+    pub(super) fn deformation_rate_1_s(&self) -> f64 {
+        if self.deformation.enabled {
+            self.deformation.a_1_s
+        } else {
+            0.0
+        }
+    }
+
+    /// The deflection's rate at node i for the film `h` over the undeformed
+    /// `h0` (m/s): a (h_i − h0_i) + history_i; 0 for rigid surfaces.
+    #[inline]
+    pub(super) fn deformation_rate_at(&self, i: usize, h: f64, h0: f64) -> f64 {
+        let a = self.deformation_rate_1_s();
+        if a == 0.0 {
+            return 0.0;
+        }
+        a * (h - h0) + self.deformation.history_m_s.get(i).copied().unwrap_or(0.0)
+    }
+
+    /// Whether the deflection's rate enters the squeeze term (elastic
+    /// surfaces with the Swift–Stieber film); forgets its history. Called
+    /// whenever the film's kind changes. (The solves take the elastic
+    /// coupling and the mass-conserving state out of the solver while they
+    /// run, so the flag is kept apart.)
+    pub(super) fn update_deformation_use(&mut self) {
+        self.deformation.enabled = self.elastic.is_some() && self.mass_conserving.is_none();
+        self.deformation.reset();
+    }
+
+    /// Sets the length of the coming step (s).
+    pub fn set_time_step(&mut self, dt_s: f64) {
+        if dt_s > 0.0 && dt_s.is_finite() {
+            self.deformation.set_time_step(dt_s);
+        }
+    }
+
+    /// Commits the last solve's deflection as the step's (elastic
+    /// surfaces; none for rigid ones).
+    pub fn commit_deformation(&mut self) {
+        let Some(c) = self.elastic.as_ref() else {
+            return;
+        };
+        if !self.have_pressure || self.deformation.dt_s <= 0.0 {
+            self.deformation.reset();
+            return;
+        }
+        let d: Vec<f64> = c.deflection_in_use().collect();
+        self.deformation.commit(d.into_iter());
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The backward differences are exact for a deflection linear in time
+    /// (BDF1) and quadratic in time (BDF2, variable steps), and give no rate
+    /// to a deflection that stays put (a + b₁ + b₂ = 0): the film's local
+    /// rate is then the clearance's alone.
+    #[test]
+    fn backward_differences_are_exact_for_low_order_histories() {
+        let d = |t: f64| [1e-7 + 3e-4 * t - 2.0 * t * t, -5e-8 + 1e-3 * t * t];
+        let rate = |t: f64| [3e-4 - 4.0 * t, 2e-3 * t];
+        let (dt1, dt2) = (4e-5, 2.5e-5);
+        let mut r = DeformationRate::default();
+        r.set_time_step(dt1);
+        assert_eq!(r.a_1_s, 0.0, "quasi-static before any committed step");
+        r.commit(d(0.0).into_iter());
+        // One step kept: BDF1, exact for a linear history.
+        r.set_time_step(dt1);
+        let lin = |t: f64| 1e-7 + 3e-4 * t;
+        let mut r1 = DeformationRate::default();
+        r1.set_time_step(dt1);
+        r1.commit([lin(0.0)].into_iter());
+        r1.set_time_step(dt1);
+        let v = r1.a_1_s * lin(dt1) + r1.history_m_s[0];
+        assert!((v / 3e-4 - 1.0).abs() < 1e-9, "BDF1 {v}");
+        // Two steps kept, unequal: BDF2, exact for a quadratic history.
+        r.commit(d(dt1).into_iter());
+        r.set_time_step(dt2);
+        let t = dt1 + dt2;
+        for (i, (&di, &vi)) in d(t).iter().zip(&rate(t)).enumerate() {
+            let got = r.a_1_s * di + r.history_m_s[i];
+            assert!((got - vi).abs() < 1e-9 * vi.abs().max(1e-3), "node {i}: {got} vs {vi}");
+        }
+        // A deflection that stays put has no rate.
+        let mut s = DeformationRate::default();
+        s.set_time_step(dt1);
+        s.commit([2e-7].into_iter());
+        s.commit([2e-7].into_iter());
+        s.set_time_step(dt2);
+        let still = s.a_1_s * 2e-7 + s.history_m_s[0];
+        assert!(still.abs() < 1e-12 * 2e-7 * s.a_1_s, "{still}");
+    }
+}
