@@ -122,5 +122,13 @@ fn load_slopes_match_finite_differences_with_the_deflection_rate() {
         -1e-4,
         true,
     );
-    check_after("weak, deflection rate", &[8.4e-7, 8.2e-7], 8e-7, 3.0, 8e-7, -1e-4, false);
+    check_after(
+        "weak, deflection rate",
+        &[8.4e-7, 8.2e-7],
+        8e-7,
+        3.0,
+        8e-7,
+        -1e-4,
+        false,
+    );
 }

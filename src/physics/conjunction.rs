@@ -176,6 +176,17 @@ impl Conjunction {
         self.solver.commit_pressure();
     }
 
+    /// The committed deflection history of elastic surfaces (the squeeze
+    /// term's deflection rate).
+    pub fn committed_deformation(&self) -> &crate::physics::reynolds::DeformationRate {
+        self.solver.committed_deformation()
+    }
+
+    /// Replaces the committed deflection history.
+    pub fn set_committed_deformation(&mut self, d: &crate::physics::reynolds::DeformationRate) {
+        self.solver.set_committed_deformation(d);
+    }
+
     /// The film fraction the current step starts from (mass-conserving).
     pub fn committed_film_fraction(&self) -> Option<&[f64]> {
         self.solver

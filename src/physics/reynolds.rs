@@ -64,6 +64,7 @@
 //! is exactly the rigid-surface one described above.
 
 mod deformation_rate;
+pub use deformation_rate::DeformationRate;
 mod elastic;
 mod iteration;
 pub mod mass_conserving;

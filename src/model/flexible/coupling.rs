@@ -432,7 +432,8 @@ impl FlexibleRing {
                 ) {
                     (Some(a), Some(b)) => a == b,
                     _ => true,
-                };
+                } && self.stations[j].committed_deformation()
+                    == self.stations[r].committed_deformation();
                 if !same {
                     self.work.rep[j] = j;
                 }
@@ -611,6 +612,7 @@ impl FlexibleRing {
                 if let Some(theta) = done[r].committed_film_fraction() {
                     rest[0].set_committed_film_fraction(theta);
                 }
+                rest[0].set_committed_deformation(done[r].committed_deformation());
             }
         }
     }

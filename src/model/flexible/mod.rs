@@ -160,6 +160,9 @@ pub struct FlexibleRing {
     /// [`LOAD_JUMP_ACCEPT`] for the last try of a step whose sub-steps
     /// all met such a jump.
     jump_accept: f64,
+    /// The stations' committed deflection histories at the start of a step
+    /// that is being retried in sub-steps (elastic surfaces).
+    start_deformation: Vec<crate::physics::reynolds::DeformationRate>,
     /// Scratch space of the coupled step.
     work: Workspace,
     /// The step's rigid-body approach allowance H (m,
@@ -219,6 +222,7 @@ impl FlexibleRing {
             last_step: None,
             k_cap: FOUNDATION_CAP_MODULI * p.asperity_model().composite_modulus_pa,
             jump_accept: JUMP_TOL,
+            start_deformation: Vec::new(),
             work,
             approach_m: 0.0,
         };
@@ -392,6 +396,13 @@ impl FlexibleRing {
             .iter()
             .filter_map(|s| s.committed_film_fraction().map(<[f64]>::to_vec))
             .collect();
+        // And the elastic films' deflection history.
+        let start_deformation: Vec<_> = self
+            .stations
+            .iter()
+            .map(|s| s.committed_deformation().clone())
+            .collect();
+        self.start_deformation = start_deformation;
         // The first step has no previous one: its sub-steps hold its state.
         let (prev_ctx, prev_bc) = self.last_step.unwrap_or((*ctx, *bc));
         let mut last_err = first;
@@ -451,6 +462,9 @@ impl FlexibleRing {
         self.state.clone_from(state);
         for (s, theta) in self.stations.iter_mut().zip(films) {
             s.set_committed_film_fraction(theta);
+        }
+        for (s, d) in self.stations.iter_mut().zip(&self.start_deformation) {
+            s.set_committed_deformation(d);
         }
         self.history = history;
     }

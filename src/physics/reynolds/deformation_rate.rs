@@ -28,8 +28,8 @@
 use super::ReynoldsSolver;
 
 /// The committed deflections and the current step's coefficients.
-#[derive(Debug, Clone, Default)]
-pub(super) struct DeformationRate {
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct DeformationRate {
     /// d of the last committed step and of the one before (m).
     d_n: Vec<f64>,
     d_nm1: Vec<f64>,
@@ -130,6 +130,20 @@ impl ReynoldsSolver {
         self.deformation.reset();
     }
 
+    /// The committed deflection history (to share or restore).
+    pub fn committed_deformation(&self) -> &DeformationRate {
+        &self.deformation
+    }
+
+    /// Replaces the committed deflection history (a station that shared
+    /// another's solve, a step retried from its start); keeps whether the
+    /// rate is in use.
+    pub fn set_committed_deformation(&mut self, d: &DeformationRate) {
+        let enabled = self.deformation.enabled;
+        self.deformation.clone_from(d);
+        self.deformation.enabled = enabled;
+    }
+
     /// Sets the length of the coming step (s).
     pub fn set_time_step(&mut self, dt_s: f64) {
         if dt_s > 0.0 && dt_s.is_finite() {
@@ -184,7 +198,10 @@ mod tests {
         let t = dt1 + dt2;
         for (i, (&di, &vi)) in d(t).iter().zip(&rate(t)).enumerate() {
             let got = r.a_1_s * di + r.history_m_s[i];
-            assert!((got - vi).abs() < 1e-9 * vi.abs().max(1e-3), "node {i}: {got} vs {vi}");
+            assert!(
+                (got - vi).abs() < 1e-9 * vi.abs().max(1e-3),
+                "node {i}: {got} vs {vi}"
+            );
         }
         // A deflection that stays put has no rate.
         let mut s = DeformationRate::default();
