@@ -30,9 +30,11 @@
 //!   so that as λ → 0 the asperities carry their share of the load and
 //!   deform the surfaces too (load sharing).
 //!
-//! The squeeze term keeps the uniform ∂h/∂t of the clearance: the rate of
-//! change of the deflection is neglected
-//! (quasi-static deflection).
+//! The squeeze term is the film's own local rate, ∂h_i/∂t = ċ + ∂(s δ_i)/∂t:
+//! the clearance's (uniform) plus the deflection's, by the same backward
+//! difference from the last two committed steps
+//! (`reynolds::deformation_rate`). The mass-conserving film keeps the
+//! clearance's uniform rate (quasi-static deflection).
 //!
 //! # When the deflection is negligible
 //!
