@@ -432,8 +432,10 @@ impl FlexibleRing {
                 ) {
                     (Some(a), Some(b)) => a == b,
                     _ => true,
-                } && self.stations[j].committed_deformation()
-                    == self.stations[r].committed_deformation();
+                } && (!self.stations[j].committed_deformation().in_use()
+                    || self.stations[j]
+                        .committed_deformation()
+                        .agrees_with(self.stations[r].committed_deformation(), SAME_STATE_TOL));
                 if !same {
                     self.work.rep[j] = j;
                 }
@@ -612,7 +614,9 @@ impl FlexibleRing {
                 if let Some(theta) = done[r].committed_film_fraction() {
                     rest[0].set_committed_film_fraction(theta);
                 }
-                rest[0].set_committed_deformation(done[r].committed_deformation());
+                if done[r].committed_deformation().in_use() {
+                    rest[0].set_committed_deformation(done[r].committed_deformation());
+                }
             }
         }
     }

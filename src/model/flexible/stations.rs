@@ -55,8 +55,10 @@ pub(super) fn group_same_states(states: &[StationState], dt_s: f64, rep: &mut [u
             .find(|&k| {
                 let sk = &states[k];
                 // |c|: with elastic surfaces the clearance (the rigid-body
-                // approach) may be negative.
-                let c = sk.clearance_m.abs();
+                // approach) may be negative, and pass through zero, where a
+                // purely relative tolerance would split stations that
+                // differ by round-off: hence the 1 nm floor of the scale.
+                let c = sk.clearance_m.abs() + 1e-9;
                 (sj.clearance_m - sk.clearance_m).abs() <= SAME_STATE_TOL * c
                     && (sj.squeeze_m_s - sk.squeeze_m_s).abs() <= SAME_STATE_TOL * c / dt_s
             })

@@ -48,6 +48,36 @@ pub struct DeformationRate {
 }
 
 impl DeformationRate {
+    /// Whether the rate enters the squeeze term (elastic Swift–Stieber
+    /// films); a history not in use need not be shared or compared.
+    pub fn in_use(&self) -> bool {
+        self.enabled
+    }
+
+    /// Whether `other` holds the same history to a relative `tol` of the
+    /// larger deflection (and the same steps): two stations whose films
+    /// agree to round-off may share a solve.
+    pub fn agrees_with(&self, other: &DeformationRate, tol: f64) -> bool {
+        if self.kept != other.kept
+            || self.d_n.len() != other.d_n.len()
+            || self.d_nm1.len() != other.d_nm1.len()
+            || self.dt_n_s != other.dt_n_s
+        {
+            return false;
+        }
+        let scale = self
+            .d_n
+            .iter()
+            .chain(&self.d_nm1)
+            .fold(0.0_f64, |m, v| m.max(v.abs()));
+        let limit = tol * scale;
+        self.d_n
+            .iter()
+            .zip(&other.d_n)
+            .chain(self.d_nm1.iter().zip(&other.d_nm1))
+            .all(|(a, b)| (a - b).abs() <= limit)
+    }
+
     /// Coefficients of the current step of length `dt_s`.
     pub(super) fn set_time_step(&mut self, dt_s: f64) {
         self.dt_s = dt_s;

@@ -228,6 +228,22 @@ impl ReynoldsSolver {
     /// O(Δx h′), small in the contact, where the film is nearly flat and
     /// the deflection steep.
     pub(super) fn assemble(&mut self, prob: &FilmProblem<'_>, h: &[f64], newton: bool) {
+        // The deflection's rate (elastic surfaces) in its own instance, so
+        // that the rigid films' loop stays as it was (a per-node branch
+        // there cost 6 % of a rigid cycle).
+        if self.deformation_rate_1_s() == 0.0 {
+            self.assemble_with::<false>(prob, h, newton);
+        } else {
+            self.assemble_with::<true>(prob, h, newton);
+        }
+    }
+
+    fn assemble_with<const DEFLECTION_RATE: bool>(
+        &mut self,
+        prob: &FilmProblem<'_>,
+        h: &[f64],
+        newton: bool,
+    ) {
         let u2 = 0.5 * prob.sliding_m_s;
         for i in 0..self.n - 1 {
             let hm = 0.5 * (h[i] + h[i + 1]);
@@ -268,14 +284,13 @@ impl ReynoldsSolver {
             }
             (dl, dr)
         };
-        let a_def = self.deformation_rate_1_s();
         for i in 1..self.n - 1 {
             let km = self.k_half[i - 1];
             let kp = self.k_half[i];
             let vol = self.wgt[i];
             // The film's local rate: the clearance's plus the deflection's
             // (`deformation_rate`; 0 for rigid surfaces).
-            let squeeze = if a_def == 0.0 {
+            let squeeze = if !DEFLECTION_RATE {
                 prob.squeeze_m_s
             } else {
                 prob.squeeze_m_s + self.deformation_rate_at(i, h[i], prob.h_m[i])
