@@ -101,10 +101,13 @@
 //! the implicit time discretisations, linear in c). Only solutions with
 //! dw/dc < 0 are returned at a fixed clearance: with the squeeze rate tied
 //! to the clearance the load can pass through a maximum as the contact
-//! widens (its squeeze film then stands thicker, a physical effect of
-//! squeeze EHL), beyond which a load has a solution only at a larger
-//! clearance, on a branch where dw/dc > 0; a clearance-driven force balance
-//! cannot use that branch, a load-prescribed solve can.
+//! widens (its squeeze film then stands thicker), beyond which a load has
+//! a solution only at a larger clearance, on a branch where dw/dc > 0; a
+//! clearance-driven force balance cannot use that branch, a
+//! load-prescribed solve can. Over a cycle that branch was mostly an
+//! artefact of a squeeze term that counted the whole approach rate ċ as a
+//! thinning film; with the deflection's rate in it (`deformation_rate`)
+//! the film's own rate is what the squeeze sees.
 //!
 //! The wedge term's face flux is upwinded with the weight of the
 //! compliance blend (`ReynoldsSolver::assemble`): central differences,
