@@ -1,16 +1,16 @@
 //! The explorer (feature `gui`): an eframe app over the cycle stepper, on
 //! the desktop and, built for wasm32, in the browser
-//! ([`platform::web`]). Data flows one way: the parameter panel builds
+//! (`platform::web`, wasm32 only). Data flows one way: the parameter panel builds
 //! validated [`crate::model::Params`], the runner drives the stepper
-//! ([`run`]) on a background thread (on the web: in ~10 ms slices per
-//! frame) and streams frames back, and the [`views`] only read the results
-//! they are given (no view calls the solver). [`platform`] opens and writes
+//! ([`run`](crate::app::run)) on a background thread (on the web: in ~10 ms slices per
+//! frame) and streams frames back, and the [`views`](crate::app::views) only read the results
+//! they are given (no view calls the solver). [`platform`](crate::app::platform) opens and writes
 //! files (native dialogs, or the browser's pick and download) and holds the
-//! embedded presets; [`state`] holds the app and its layout.
+//! embedded presets; [`state`](crate::app::state) holds the app and its layout.
 //!
-//! Grouped by role: [`run`] (job protocol, runner, results, status),
-//! [`views`] (one file per view), [`platform`] (files, presets, web) and
-//! [`state`] (the app).
+//! Grouped by role: [`run`](crate::app::run) (job protocol, runner, results, status),
+//! [`views`](crate::app::views) (one file per view), [`platform`](crate::app::platform) (files, presets, web) and
+//! [`state`](crate::app::state) (the app).
 
 pub mod platform;
 pub mod run;

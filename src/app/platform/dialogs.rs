@@ -10,7 +10,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 /// status line instead.
 static DIALOGS: AtomicBool = AtomicBool::new(true);
 
-/// Turns the native file dialogs on or off (see [`DIALOGS`]).
+/// Turns the native file dialogs on or off (see `DIALOGS`).
 pub fn set_dialogs_enabled(on: bool) {
     DIALOGS.store(on, Ordering::Relaxed);
 }

@@ -1,7 +1,7 @@
 //! The explorer's files: opening a preset or a pressure trace, saving the
 //! preset, writing exports and files dropped on the window. On the desktop
 //! these are native dialogs (rfd) and the file system; on the web the
-//! browser's file picker and downloads ([`super::web`]), the picked and
+//! browser's file picker and downloads (`platform::web`), the picked and
 //! dropped files arriving a frame or more later.
 
 #[cfg(not(target_arch = "wasm32"))]

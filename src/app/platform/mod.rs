@@ -1,6 +1,6 @@
 //! Where the explorer meets its platform: files (native dialogs, or the
 //! browser's pick and download: [`files`], [`dialogs`]), the embedded
-//! presets and data files ([`presets`]) and the browser start-up ([`web`],
+//! presets and data files ([`presets`]) and the browser start-up (`web`,
 //! wasm32 only).
 
 #[cfg(not(target_arch = "wasm32"))]

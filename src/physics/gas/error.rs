@@ -59,7 +59,7 @@ pub enum GasError {
         value: f64,
     },
     /// A station film handed to the face-leak path is malformed, or an input
-    /// of it is out of range ([`super::face_leak`]).
+    /// of it is out of range ([`face_leak`](mod@super::face_leak)).
     #[error("ring face leak: {reason}")]
     InvalidFaceFilm {
         /// What is wrong, in words, with the values.

@@ -10,7 +10,7 @@
 //!
 //! A sixth path, V1 → V3 past the ring face where the oil film does not
 //! seal, is laminar in series with an orifice, its open
-//! stations handed to each step from the ring's films ([`face_leak`]).
+//! stations handed to each step from the ring's films ([`face_leak`](mod@face_leak)).
 //!
 //! Sign convention: a path's mass flow is positive from the first-named end
 //! to the second ([`GasPath`]): chamber→V1, V1→V2, V2→V3, V1→V3 (end gap),
@@ -21,7 +21,7 @@
 //! (eqs. 22–23), [`path`] (paths, seat), [`state`] (state, step output),
 //! [`options`], [`network`] (constants, residual), [`newton`], [`step`]
 //! (time step, sub-steps), [`cycle`] (blow-by per cycle, L/min),
-//! [`face_leak`] (the ring-face path: sealing rule, conductance), [`error`].
+//! [`face_leak`](mod@face_leak) (the ring-face path: sealing rule, conductance), [`error`].
 
 pub mod channel;
 pub mod cycle;

@@ -22,7 +22,7 @@
 //!        └ −a31      −a32      1 + a33 ┘   row 3: LowerFlank, TopRingGap, SecondRingGap, RingFace
 //! ```
 //!
-//! The ring-face path ([`super::face_leak`]) is a sum over its open stations
+//! The ring-face path ([`face_leak`](mod@super::face_leak)) is a sum over its open stations
 //! of the laminar flow ṁ_lam,j = k_j L, L = P1² − P3², in series with the
 //! throat orifice ṁ_or,j = A_j O, O the orifice flow per unit area:
 //!

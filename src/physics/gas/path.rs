@@ -10,7 +10,7 @@
 //! 4  SecondRingGap    V3 → crankcase       orifice, T_U = T3 or T_cc
 //! 5  RingFace         V1 → V3              past the ring face where the film
 //!                                          does not seal: laminar in series
-//!                                          with an orifice ([`super::face_leak`])
+//!                                          with an orifice ([`face_leak`](mod@super::face_leak))
 //! ```
 
 /// Number of flow paths in the network.
@@ -46,7 +46,7 @@ pub enum GasPath {
     SecondRingGap,
     /// V1 → V3 between the ring face and the liner, round the part of the
     /// circumference where the oil film does not seal
-    /// ([`super::face_leak`]); zero where it seals everywhere.
+    /// ([`face_leak`](mod@super::face_leak)); zero where it seals everywhere.
     RingFace,
 }
 

@@ -132,7 +132,7 @@ impl GasNetwork {
     /// chamber and crankcase at `p_chamber_pa`, `p_crankcase_pa` (Pa) at the
     /// new level, the ring on `seat` throughout the step (see [`RingSeat`])
     /// and the ring-face path `face` open where it says, held through the
-    /// step ([`super::face_leak`]; [`FaceLeak::sealed`] leaves the network
+    /// step ([`face_leak`](mod@super::face_leak); [`FaceLeak::sealed`] leaves the network
     /// exactly as without the path). Backward Euler + Newton, sub-stepped
     /// where needed (module docs). Errors: a non-positive or non-finite
     /// `dt_s` or pressure, or [`GasError::NewtonDidNotConverge`] with the
