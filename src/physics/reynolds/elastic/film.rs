@@ -333,12 +333,16 @@ impl Coupling {
                             for (v, &d) in ya.iter_mut().zip(&slope) {
                                 *v *= d;
                             }
+                            // The contact nodes are usually one run of
+                            // neighbours: then a contiguous dot product.
+                            let run = nodes[m - 1] - nodes[0] + 1 == m;
                             for i in 0..n {
                                 let row = self.film.row(i);
-                                let mut acc = 0.0;
-                                for (k, &j) in nodes.iter().enumerate() {
-                                    acc += row[j] * ya[k];
-                                }
+                                let acc = if run {
+                                    dot(&row[nodes[0]..nodes[0] + m], &ya)
+                                } else {
+                                    nodes.iter().zip(&ya).map(|(&j, &y)| row[j] * y).sum()
+                                };
                                 self.h[i] = self.h_save[i] - self.work2[i] + c * acc;
                             }
                         }
