@@ -11,10 +11,11 @@
 //! with the film's load-capacity error (docs/model.md §7.4): a ring resting
 //! on a distorted bore's high spots asks more of a film between rigid
 //! surfaces than it can carry. With the elastic deflection of §12.3 on
-//! (`surface.elastic_deflection = true`) the rigid rings get 7–24° of crank
-//! further and then stop where the deformed film closes at the high spot
-//! (the asperity pressure is bounded at λ = 0), and each takes minutes:
-//! docs/model.md §12.3, "Where it stops today". Run them
+//! (`surface.elastic_deflection = true`) the rigid rings get further (case
+//! 0 to −16.9°, case 1 to −13.9°) and then stop where the deformed film
+//! closes at the high spot (the asperity pressure is bounded at λ = 0), and
+//! each takes one to five minutes: docs/model.md §12.3, "Where it stops
+//! today". Run them
 //! with `cargo test --release --test robustness_campaign -- --ignored`: the
 //! first 15 cases (each preset with each model once) on three cycles, then
 //! 100 more at the presets' own settings (`RINGLAB_CAMPAIGN_CASES` and
