@@ -37,6 +37,13 @@ struct StepEnd {
     iterations: u32,
 }
 
+/// Whether the bracket of the smallest clearance has shrunk to 10⁻⁶ of
+/// itself: with a film failure below, the root lies where the film has no
+/// finite pressure (the load capacity).
+fn bracket_collapsed(bracket: (Option<f64>, Option<f64>)) -> bool {
+    matches!(bracket, (Some(lo), Some(hi)) if hi - lo <= 1e-6 * hi)
+}
+
 /// The global balance of an iterate (phase 4).
 struct Residual {
     /// Residual (N), outward positive.
@@ -134,9 +141,7 @@ impl FlexibleRing {
                         if bracket.0.is_none_or(|lo| c_fail > lo) {
                             bracket.0 = Some(c_fail);
                         }
-                        if matches!(bracket, (Some(lo), Some(hi)) if hi - lo <= 1e-6 * hi) {
-                            capacity_seen = true;
-                        }
+                        capacity_seen |= bracket_collapsed(bracket);
                         match bracket {
                             (Some(lo), Some(hi)) if lo < hi => {
                                 h = (lo * hi).sqrt() - offset;
@@ -639,7 +644,7 @@ impl FlexibleRing {
         // Out of load capacity: the balance's root lies where the
         // film has no finite pressure (bracket collapsed onto a film
         // failure, or film failures to the end), with the load short.
-        let collapsed = matches!(bracket, (Some(lo), Some(hi)) if hi - lo <= 1e-6 * hi);
+        let collapsed = bracket_collapsed(bracket);
         let ubar = self.mean(&self.work.u);
         let tightest = (0..n)
             .map(|j| (j, h - (self.work.u[j] - ubar) + self.bore_gap[j]))

@@ -42,6 +42,7 @@ use super::step_context::StepContext;
 use crate::physics::bore::BoreDistortion;
 use crate::physics::conjunction::{Conjunction, StationLoads, StationState};
 use crate::physics::lubricant::Lubricant;
+use crate::physics::reynolds::DeformationRate;
 use crate::physics::ring::{Closure, ModalRing, ModalState, RingGeometry, RingModel};
 use stations::weighted_mean;
 use workspace::Workspace;
@@ -160,9 +161,6 @@ pub struct FlexibleRing {
     /// [`LOAD_JUMP_ACCEPT`] for the last try of a step whose sub-steps
     /// all met such a jump.
     jump_accept: f64,
-    /// The stations' committed deflection histories at the start of a step
-    /// that is being retried in sub-steps (elastic surfaces).
-    start_deformation: Vec<crate::physics::reynolds::DeformationRate>,
     /// Scratch space of the coupled step.
     work: Workspace,
     /// The step's rigid-body approach allowance H (m,
@@ -222,7 +220,6 @@ impl FlexibleRing {
             last_step: None,
             k_cap: FOUNDATION_CAP_MODULI * p.asperity_model().composite_modulus_pa,
             jump_accept: JUMP_TOL,
-            start_deformation: Vec::new(),
             work,
             approach_m: 0.0,
         };
@@ -402,13 +399,17 @@ impl FlexibleRing {
             .iter()
             .map(|s| s.committed_deformation().clone())
             .collect();
-        self.start_deformation = start_deformation;
         // The first step has no previous one: its sub-steps hold its state.
         let (prev_ctx, prev_bc) = self.last_step.unwrap_or((*ctx, *bc));
         let mut last_err = first;
         let mut parts = 2;
         while parts <= MAX_SUBSTEPS {
-            self.restore_step_start(&start_state, &start_films, start_history);
+            self.restore_step_start(
+                &start_state,
+                &start_films,
+                &start_deformation,
+                start_history,
+            );
             let mut iterations = 0;
             let mut outcome = Ok(());
             for k in 1..=parts {
@@ -437,7 +438,12 @@ impl FlexibleRing {
             parts *= 2;
         }
         if met_jump {
-            self.restore_step_start(&start_state, &start_films, start_history);
+            self.restore_step_start(
+                &start_state,
+                &start_films,
+                &start_deformation,
+                start_history,
+            );
             self.jump_accept = LOAD_JUMP_ACCEPT;
             let outcome = self.step_once(ctx, bc, frame);
             self.jump_accept = JUMP_TOL;
@@ -451,19 +457,30 @@ impl FlexibleRing {
                 Err(e) => return Err(e),
             }
         }
-        self.restore_step_start(&start_state, &start_films, start_history);
+        self.restore_step_start(
+            &start_state,
+            &start_films,
+            &start_deformation,
+            start_history,
+        );
         Err(last_err)
     }
 
-    /// Puts the ring, its clearance history and the mass-conserving films
-    /// back where they stood at the start of the step (for a retry, or
-    /// after a step that failed).
-    fn restore_step_start(&mut self, state: &ModalState, films: &[Vec<f64>], history: History) {
+    /// Puts the ring, its clearance history, the mass-conserving films and
+    /// the elastic films' deflection histories back where they stood at the
+    /// start of the step (for a retry, or after a step that failed).
+    fn restore_step_start(
+        &mut self,
+        state: &ModalState,
+        films: &[Vec<f64>],
+        deformation: &[DeformationRate],
+        history: History,
+    ) {
         self.state.clone_from(state);
         for (s, theta) in self.stations.iter_mut().zip(films) {
             s.set_committed_film_fraction(theta);
         }
-        for (s, d) in self.stations.iter_mut().zip(&self.start_deformation) {
+        for (s, d) in self.stations.iter_mut().zip(deformation) {
             s.set_committed_deformation(d);
         }
         self.history = history;

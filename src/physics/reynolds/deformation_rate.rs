@@ -191,8 +191,7 @@ impl ReynoldsSolver {
             self.deformation.reset();
             return;
         }
-        let d: Vec<f64> = c.deflection_in_use().collect();
-        self.deformation.commit(d.into_iter());
+        self.deformation.commit(c.deflection_in_use());
     }
 }
 
