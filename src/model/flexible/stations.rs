@@ -71,7 +71,11 @@ pub(super) fn group_same_states(states: &[StationState], dt_s: f64, rep: &mut [u
 const MIN_PARALLEL_SOLVES: usize = 4;
 
 /// Solves the film at every station that is its own representative (in
-/// parallel on native builds) and copies the loads to the others.
+/// parallel on native builds) and copies the loads to the others. Every
+/// station is solved even after one fails, and the first failure in
+/// station order is returned, so that the stations' warm starts, and with
+/// them the coupling's next iterates, do not depend on the thread count
+/// or timing.
 /// `cost_s` holds each station's last solve time (s): the parallel solves
 /// split the stations into one contiguous block per thread of about equal
 /// cost. (Equal numbers of stations would not do: a ring symmetric about
@@ -105,27 +109,63 @@ pub(super) fn solve_stations(
             parts.push((w[0], s, o, c));
             (s_rest, o_rest, c_rest) = (sr, or, cr);
         }
-        parts.into_par_iter().try_for_each(|(first, s, o, c)| {
-            for i in 0..s.len() {
-                let j = first + i;
-                if rep[j] == j {
-                    let t0 = std::time::Instant::now();
-                    o[i] = s[i].loads(&states[j])?;
-                    c[i] = t0.elapsed().as_secs_f64();
+        // Every block solves all its stations, whatever another block met:
+        // a failure that stopped the others part-way would leave a set of
+        // updated warm starts that depends on the threads' timing (and the
+        // next iterates with it). The first failure in station order is
+        // reported.
+        let first_failure = parts
+            .into_par_iter()
+            .map(|(first, s, o, c)| {
+                let mut failure = None;
+                for i in 0..s.len() {
+                    let j = first + i;
+                    if rep[j] == j {
+                        let t0 = std::time::Instant::now();
+                        match s[i].loads(&states[j]) {
+                            Ok(l) => o[i] = l,
+                            Err(e) => {
+                                failure.get_or_insert(e);
+                            }
+                        }
+                        c[i] = t0.elapsed().as_secs_f64();
+                    }
                 }
-            }
-            Ok::<(), crate::physics::reynolds::FilmError>(())
-        })?;
-        copy_shared(rep, out);
-        return Ok(());
+                failure
+            })
+            .collect::<Vec<_>>()
+            .into_iter()
+            .flatten()
+            .next();
+        return finish(first_failure, rep, out);
     }
+    let mut first_failure = None;
     for (j, (c, o)) in stations.iter_mut().zip(out.iter_mut()).enumerate() {
         if rep[j] == j {
-            *o = c.loads(&states[j])?;
+            match c.loads(&states[j]) {
+                Ok(l) => *o = l,
+                Err(e) => {
+                    first_failure.get_or_insert(e);
+                }
+            }
         }
     }
-    copy_shared(rep, out);
-    Ok(())
+    finish(first_failure, rep, out)
+}
+
+/// The stations' loads shared, or the first failure.
+fn finish(
+    first_failure: Option<crate::physics::reynolds::FilmError>,
+    rep: &[usize],
+    out: &mut [StationLoads],
+) -> Result<(), crate::physics::reynolds::FilmError> {
+    match first_failure {
+        Some(e) => Err(e),
+        None => {
+            copy_shared(rep, out);
+            Ok(())
+        }
+    }
 }
 
 /// Block boundaries 0 = b₀ < b₁ < … < b_k = n (k ≤ `blocks`) that split the
