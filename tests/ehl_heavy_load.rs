@@ -146,3 +146,63 @@ fn load_and_clearance_formulations_agree() {
     assert!(rel.abs() < 1e-6);
     assert!((at_c.dload_dshift / film.dload_dshift - 1.0).abs() < 1e-3);
 }
+
+/// A heavily loaded film asked for from cold in a short (sub-)step: the
+/// squeeze rate tied to the clearance by 1.5/Δt = 3.8e5 1/s (Δt ≈ 4 µs),
+/// the rigid-body approach −0.75 µm, sliding at 1.44 m/s (the failing
+/// station of a rigid ring on the distorted motored preset near TDC, 46 kN/m).
+/// The load continuation that reaches the clearance must not tie the squeeze
+/// to its trial clearances (a micrometre away that is a squeeze of 0.4 m/s,
+/// a different film, and the path failed): the solution at c does not
+/// depend on d(∂h/∂t)/dc, so it must be found, and be the same, with the
+/// slope and without it (to the Newton tolerance, 1e−10 of the pressure
+/// scale; 1e−8 on the load leaves room for the different paths).
+#[test]
+fn a_cold_heavily_loaded_film_in_a_short_step_is_found() {
+    let e = AsperityModel::composite_modulus(203e9, 0.3, 203e9, 0.3);
+    let asperity = AsperityModel {
+        sigma_m: 0.4e-6,
+        xi_kappa_sigma: 0.00369,
+        sigma_over_kappa: 0.0854,
+        composite_modulus_pa: e,
+        functions: GtFunctions::Polynomial,
+    };
+    let solve = |dsq: f64| {
+        let mut s = ReynoldsSolver::clustered(N, B, 0.0);
+        let hs = profile(&s);
+        let apex = (0..N).fold(0, |k, i| if hs[i] < hs[k] { i } else { k });
+        s.set_elastic(Some(e), apex, Some(asperity.prepared()));
+        let c = -7.5e-7;
+        let h: Vec<f64> = hs.iter().map(|v| v + c).collect();
+        let prob = FilmProblem {
+            h_m: &h,
+            squeeze_m_s: 0.0,
+            dsqueeze_dshift_1_s: dsq,
+            sliding_m_s: 1.4434,
+            p_top_pa: 2.2176e6,
+            p_bot_pa: 101_325.0,
+            p_cav_pa: 0.0,
+            rheology: rheology(),
+            piezo: true,
+            rheology_iterations: 0,
+        };
+        let film = s.solve(&prob).map_err(|e| e.to_string());
+        let h_min = s
+            .deformed_film_m()
+            .map(|h| h.iter().copied().fold(f64::INFINITY, f64::min));
+        (film, h_min)
+    };
+    let (tied, h_tied) = solve(3.8e5);
+    let (free, h_free) = solve(0.0);
+    let tied = tied.expect("film with the squeeze tied to the clearance");
+    let free = free.expect("film with the squeeze held");
+    println!(
+        "load {:.6e} / {:.6e} N/m, h_min {:?} / {:?} m",
+        tied.load_n_per_m, free.load_n_per_m, h_tied, h_free
+    );
+    assert!(tied.load_n_per_m > 4e4, "an EHL film carries it");
+    assert!((tied.load_n_per_m / free.load_n_per_m - 1.0).abs() < 1e-8);
+    // An EHL film, not a closed contact (Pan–Hamrock gives 0.14 µm here).
+    let h = h_tied.expect("elastic surfaces");
+    assert!(h > 0.1e-6 && h < 0.2e-6, "h_min {h}");
+}

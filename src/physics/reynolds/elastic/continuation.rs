@@ -342,19 +342,36 @@ impl ReynoldsSolver {
             // grows (dw/dc < 0); a solution on the thicker branch beyond the
             // minimum of c(W) is rejected.
             if !(direct && slope < 0.0) {
+                // The continuation's family holds the film's own rate of
+                // change ∂h/∂t = ċ(c) + ∂d/∂t fixed as a function of the
+                // film: the trial clearance c' = c + shift only splits the
+                // film into approach and deflection (d = h − h_m − shift,
+                // whose rate a d + history falls by a shift, made up here
+                // by the squeeze slope a). It is only a path to the
+                // solution at c, where it is the problem itself. Tied to
+                // the trial clearance instead (d(∂h/∂t)/dc = 1.5/Δt, 4e5
+                // 1/s in a sub-step), a trial clearance a micrometre away
+                // would see a squeeze of 0.4 m/s, a film unlike the one
+                // sought (cavitated by an opening squeeze, crushed by a
+                // closing one), and the path failed where the solution at
+                // c exists.
+                let path = FilmProblem {
+                    dsqueeze_dshift_1_s: self.deformation_rate_1_s(),
+                    ..*prob
+                };
                 let mut started = false;
                 if let Some(c_prev) = c.sol_c.filter(|_| c.sol_w > 0.0) {
                     self.p.copy_from_slice(&c.sol_p);
                     c.shift = c_prev - c_given;
                     c.has_film = false;
                     started = self
-                        .newton_at_load(prob, c, p_c, scale, c.sol_w, &mut steps)
+                        .newton_at_load(&path, c, p_c, scale, c.sol_w, &mut steps)
                         .is_ok();
                 }
                 if !started {
-                    self.cold_start(prob, c, p_c, scale, &mut steps)?;
+                    self.cold_start(&path, c, p_c, scale, &mut steps)?;
                 }
-                self.load_continuation(prob, c, p_c, scale, &mut steps)?;
+                self.load_continuation(&path, c, p_c, scale, &mut steps)?;
                 self.newton_dense(
                     prob,
                     c,
