@@ -18,9 +18,14 @@ fn params() -> Params {
 }
 
 fn preset(name: &str) -> Params {
+    preset_with(name, &[])
+}
+
+fn preset_with(name: &str, sets: &[&str]) -> Params {
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
     let lp = load_preset(
         &format!("{}/presets/{name}", env!("CARGO_MANIFEST_DIR")),
-        &[],
+        &sets,
     )
     .expect("preset");
     to_params(&lp).expect("params")
@@ -113,8 +118,21 @@ fn flexible_cycle_pressure_distribution(bencher: divan::Bencher) {
 }
 
 /// The flexible ring on the distorted motored preset (orders 2/3/4 of
-/// 8/5/3 µm at TDC): every station its own film, solved on all cores.
+/// 8/5/3 µm at TDC) between rigid surfaces: every station its own film,
+/// solved on all cores.
 #[divan::bench(sample_count = 3)]
 fn flexible_cycle_distorted_bore(bencher: divan::Bencher) {
+    cycle(
+        bencher,
+        preset_with(
+            "crf450r_motored_distorted.toml",
+            &["surface.elastic_deflection=false"],
+        ),
+    );
+}
+
+/// The same with the preset's deflecting surfaces (EHL).
+#[divan::bench(sample_count = 2)]
+fn flexible_cycle_distorted_bore_elastic(bencher: divan::Bencher) {
     cycle(bencher, preset("crf450r_motored_distorted.toml"));
 }

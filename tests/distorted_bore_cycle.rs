@@ -2,9 +2,10 @@
 //! docs/model.md §3.3 and §9): the flexible ring runs a periodic cycle in a
 //! bore with orders 2/3/4 and thermal growth, deflects to follow it, and
 //! keeps the radial force balance (§9, Σ_j ℓ_j (p_e b + P_back b − w_j) =
-//! m' L d²h/dt²) within the coupling's tolerances at every step; the rigid
-//! ring in the same bore stops with the film's load-capacity message (§7.4)
-//! instead of a numerical one.
+//! m' L d²h/dt²) within the coupling's tolerances at every step. The preset
+//! has elastic surfaces (§12.3): with them the rigid ring, resting on the
+//! high spots, runs too; between rigid surfaces it stops with the film's
+//! load-capacity message (§7.4) instead of a numerical one.
 
 use ringlab::model::{solve, CycleResult, Params, SolveError};
 use ringlab::preset::{load_preset, to_params};
@@ -26,6 +27,16 @@ fn preset(overrides: &[&str]) -> Params {
 fn flexible() -> &'static CycleResult {
     static R: OnceLock<CycleResult> = OnceLock::new();
     R.get_or_init(|| solve(preset(&[])).expect("the flexible ring runs in the distorted bore"))
+}
+
+/// The flexible ring between rigid surfaces (the mass-conserving film's
+/// reference: it keeps a quasi-static deflection, `deformation_rate`).
+fn flexible_rigid_surfaces() -> &'static CycleResult {
+    static R: OnceLock<CycleResult> = OnceLock::new();
+    R.get_or_init(|| {
+        solve(preset(&["surface.elastic_deflection=false"]))
+            .expect("the flexible ring runs between rigid surfaces")
+    })
 }
 
 #[test]
@@ -71,9 +82,36 @@ fn force_balance_holds_on_the_distorted_bore() {
     assert!(median < 1e-4, "median balance {median:e}");
 }
 
+/// The rigid ring keeps its round shape, so the high spots of the bore
+/// carry its whole load: with the surfaces deflecting, a piezo-viscous EHL
+/// film there (hundreds of MPa, against the flexible ring's tens) carries it
+/// over the whole cycle, periodic. Its smallest film is thinner than the
+/// flexible ring's, which follows the bore (§12, the issue's comparison).
+#[test]
+fn rigid_ring_runs_on_the_high_spots_with_deflecting_surfaces() {
+    let r = solve(preset(&["model.kind=\"rigid\""])).expect("the rigid ring runs");
+    let (s, f) = (&r.summary, &flexible().summary);
+    println!(
+        "rigid: p_max {:.1} MPa, min film {:.4} um; flexible: {:.1} MPa, {:.4} um",
+        s.max_film_pressure_MPa, s.min_h_um, f.max_film_pressure_MPa, f.min_h_um
+    );
+    assert!(s.periodic, "not periodic");
+    assert!(
+        s.max_film_pressure_MPa > 100.0,
+        "p_max {} MPa",
+        s.max_film_pressure_MPa
+    );
+    assert!(s.max_film_pressure_MPa > 3.0 * f.max_film_pressure_MPa);
+    assert!(s.min_h_um > 0.0 && s.min_h_um < f.min_h_um);
+}
+
 #[test]
 fn rigid_ring_on_the_high_spots_reports_the_film_load_capacity() {
-    let err = solve(preset(&["model.kind=\"rigid\""])).expect_err("the rigid ring cannot balance");
+    let err = solve(preset(&[
+        "model.kind=\"rigid\"",
+        "surface.elastic_deflection=false",
+    ]))
+    .expect_err("the rigid ring cannot balance between rigid surfaces");
     match &err {
         SolveError::LoadCapacity {
             crank_deg,
@@ -102,9 +140,12 @@ fn rigid_ring_on_the_high_spots_reports_the_film_load_capacity() {
 /// smallest film within 15 % (0.079 against 0.083 µm).
 #[test]
 fn flexible_ring_runs_the_mass_conserving_film_on_the_distorted_bore() {
-    let mc = solve(preset(&["lubricant.cavitation_model=\"mass_conserving\""]))
-        .expect("the mass-conserving film runs in the distorted bore");
-    let (m, s) = (&mc.summary, &flexible().summary);
+    let mc = solve(preset(&[
+        "lubricant.cavitation_model=\"mass_conserving\"",
+        "surface.elastic_deflection=false",
+    ]))
+    .expect("the mass-conserving film runs in the distorted bore");
+    let (m, s) = (&mc.summary, &flexible_rigid_surfaces().summary);
     assert!(m.periodic, "not periodic");
     assert!(
         m.oil_mass_balance_error < 1e-6,
@@ -126,7 +167,7 @@ fn flexible_ring_runs_the_mass_conserving_film_on_the_distorted_bore() {
     );
 }
 
-/// The mass-conserving film on the distorted bore, starved (0.3 µm on the
+/// The mass-conserving film on the distorted bore between rigid surfaces, starved (0.3 µm on the
 /// liner, issue 15's starved case): the flexible ring runs a periodic
 /// cycle (before the gas path through a zone open to both starved edges,
 /// docs/model.md §12.5, it stopped at −94.9°, the load jumping where such
@@ -137,9 +178,10 @@ fn flexible_ring_runs_the_mass_conserving_film_on_the_distorted_bore() {
 #[test]
 fn a_starved_flexible_ring_runs_on_the_distorted_bore() {
     let mc = "lubricant.cavitation_model=\"mass_conserving\"";
-    let starved = solve(preset(&[mc, "lubricant.oil_supply_um=0.3"]))
+    let rigid = "surface.elastic_deflection=false";
+    let starved = solve(preset(&[mc, rigid, "lubricant.oil_supply_um=0.3"]))
         .expect("the starved film runs in the distorted bore");
-    let flooded = solve(preset(&[mc])).expect("flooded");
+    let flooded = solve(preset(&[mc, rigid])).expect("flooded");
     let (s, f) = (&starved.summary, &flooded.summary);
     assert!(s.periodic, "not periodic");
     assert!(

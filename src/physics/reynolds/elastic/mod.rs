@@ -96,9 +96,18 @@
 //! also offered directly, [`ReynoldsSolver::solve_at_load`]), W stepped so
 //! that the smallest film reaches c (see `load_continuation`), started from
 //! the last solution or, cold, from the weakly coupled solution at a
-//! clearance 2ᵏ c; the last step is a Newton solve at c itself. The squeeze
-//! term at a trial clearance c' is ∂h/∂t + (c' − c) d(∂h/∂t)/dc (exact for
-//! the implicit time discretisations, linear in c). Only solutions with
+//! clearance 2ᵏ c; the last step is a Newton solve at c itself. A
+//! load-prescribed solve's squeeze term at its trial clearance c' is
+//! ∂h/∂t + (c' − c) d(∂h/∂t)/dc (exact for the implicit time
+//! discretisations, linear in c). The continuation towards a clearance
+//! instead holds the film's own rate fixed as a function of the film (its
+//! squeeze slope is the deflection's rate coefficient a, which makes up for
+//! the deflection d = h − h_m − (c' − c) falling with the shift): c' then
+//! only re-splits the film into approach and deflection, and at c' = c the
+//! family is the problem itself. With the physical slope (1.5/Δt, 4e5 1/s
+//! in a sub-step) a trial clearance a micrometre away saw 0.4 m/s of
+//! squeeze, a film unlike the one sought, and the path failed where the
+//! solution exists. Only solutions with
 //! dw/dc < 0 are returned at a fixed clearance: with the squeeze rate tied
 //! to the clearance the load can pass through a maximum as the contact
 //! widens (its squeeze film then stands thicker), beyond which a load has
