@@ -11,11 +11,13 @@
 //! with the film's load-capacity error (docs/model.md §7.4): a ring resting
 //! on a distorted bore's high spots asks more of a film between rigid
 //! surfaces than it can carry. With the elastic deflection of §12.3 on
-//! (`surface.elastic_deflection = true`) the rigid rings get further (case
-//! 0 to −16.9°, case 1 to −13.9°) and then stop where the deformed film
-//! closes at the high spot (the asperity pressure is bounded at λ = 0), and
-//! each takes one to five minutes: docs/model.md §12.3, "Where it stops
-//! today". Run them
+//! (`surface.elastic_deflection = true`, or `RINGLAB_CAMPAIGN_ELASTIC=1`
+//! for these tests) 11 of the 15 run (one core each, 300 s limit): all ten
+//! flexible and blow-by cases (5–50 s each) and the rigid ring of case 1;
+//! the rigid rings of cases 0 and 3 stop where the deformed film closes at
+//! the high spot (−15.9° and −0.9°; the asperity pressure is bounded at
+//! λ = 0), and cases 2 and 4 take longer than 300 s: docs/model.md §12.3,
+//! "Where it stops today". Run them
 //! with `cargo test --release --test robustness_campaign -- --ignored`: the
 //! first 15 cases (each preset with each model once) on three cycles, then
 //! 100 more at the presets' own settings (`RINGLAB_CAMPAIGN_CASES` and
@@ -34,11 +36,15 @@ fn presets_dir() -> &'static Path {
 
 /// Runs the cases; returns one line per failure.
 fn run_cases(cases: &[Case], extra: &[&str]) -> Vec<String> {
+    let elastic = std::env::var("RINGLAB_CAMPAIGN_ELASTIC").is_ok_and(|v| v == "1");
     cases
         .par_iter()
         .filter_map(|c| {
             let mut c = c.clone();
             c.overrides.extend(extra.iter().map(|s| s.to_string()));
+            if elastic {
+                c.overrides.push("surface.elastic_deflection=true".into());
+            }
             let started = std::time::Instant::now();
             let outcome = c
                 .params(presets_dir())
@@ -133,4 +139,22 @@ fn a_rigid_ring_lands_on_a_heavily_distorted_bore() {
             panic!("step {i}: {e}");
         }
     }
+}
+
+/// Case 1 (the rigid ring on the fired 3000 rpm preset at 8104 rpm, orders
+/// 2/3/4 of 17.2/3.1/2.1 µm) with deflecting surfaces runs to the end
+/// (15 s on one core). Between rigid surfaces it stops at the film's load
+/// capacity; with EHL it stopped at −13.9° until the load continuation held
+/// the film's own rate of change fixed along its path (docs/model.md §12.3).
+#[test]
+fn a_rigid_ring_on_a_distorted_fired_bore_runs_with_deflecting_surfaces() {
+    let mut c = case(SEED, 1);
+    c.overrides.push("surface.elastic_deflection=true".into());
+    let r = solve(c.params(presets_dir()).expect("case 1")).expect("case 1 with EHL runs");
+    let s = &r.summary;
+    println!(
+        "case 1 with EHL: {} cycles, P_f {:.2} W, h_min {:.4} µm, p_max {:.0} MPa",
+        s.cycles, s.mean_power_friction_W, s.min_h_um, s.max_film_pressure_MPa
+    );
+    assert!(s.min_h_um > 0.0);
 }
