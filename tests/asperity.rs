@@ -162,3 +162,64 @@ fn asperity_pressure_formula() {
         * f52_exact(0.0).0;
     assert!(((p - expect) / expect).abs() < 1e-6, "{p} vs {expect}");
 }
+
+/// Past full contact (λ < 0, the mean planes crossing; docs/model.md §5):
+/// the exact functions are the same Gaussian integrals, continued, and
+/// checked against the independent quadrature down to λ = −4; the tables
+/// are exact in value and slope across λ = 0. The polynomials continue
+/// with the exact shape scaled to their value at 0: continuous at 0 (to
+/// round-off), their slopes within 1 % there (a C⁰ join with a kink of
+/// 0.3 % for F_5/2 and 0.7 % for F_2, the polynomials' own error at 0),
+/// growing monotonically into the contact.
+#[test]
+fn functions_continue_past_full_contact() {
+    // Closed form: F_2(λ) = (1 + λ²) Q(λ) − λ φ(λ), Q the upper normal
+    // tail; at λ = −4, Φ(−4) = 3.167124183311992e−5 (tabulated).
+    let phi4 = (-8.0_f64).exp() / (2.0 * std::f64::consts::PI).sqrt();
+    let f2_m4 = 17.0 * (1.0 - 3.167_124_183_311_992e-5) + 4.0 * phi4;
+    assert!(
+        (f2_exact(-4.0).0 - f2_m4).abs() < 1e-9,
+        "{}",
+        f2_exact(-4.0).0
+    );
+    // The tables against the quadrature they interpolate, off the nodes.
+    for i in 0..200 {
+        let l = -5.9 + 0.0293 * i as f64;
+        for (n, v) in [(2.5, f52_exact(l)), (2.0, f2_exact(l))] {
+            let q = f_exact_quadrature(n, l);
+            let dq = -n * f_exact_quadrature(n - 1.0, l);
+            assert!(
+                (v.0 - q).abs() < 1e-10 * q.max(1.0),
+                "F_{n}({l}): {} vs {q}",
+                v.0
+            );
+            assert!((v.1 - dq).abs() < 1e-8 * dq.abs().max(1.0), "F'_{n}({l})");
+        }
+    }
+    for (poly, exact) in [
+        (
+            f52_polynomial as fn(f64) -> (f64, f64),
+            f52_exact as fn(f64) -> (f64, f64),
+        ),
+        (f2_polynomial, f2_exact),
+    ] {
+        let (below, above) = (poly(-1e-12), poly(1e-12));
+        assert!((below.0 - above.0).abs() < 1e-9 * above.0, "value at 0");
+        assert!(
+            (below.1 / above.1 - 1.0).abs() < 1e-2,
+            "slope at 0: {} vs {}",
+            below.1,
+            above.1
+        );
+        let mut last = poly(0.0).0;
+        for i in 1..=160 {
+            let l = -0.05 * i as f64;
+            let (v, d) = poly(l);
+            assert!(v > last && d < 0.0, "not growing at λ = {l}");
+            // The continued shape is the exact one's.
+            let ratio = v / exact(l).0;
+            assert!((ratio / (poly(0.0).0 / exact(0.0).0) - 1.0).abs() < 1e-12);
+            last = v;
+        }
+    }
+}

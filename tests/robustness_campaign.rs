@@ -12,11 +12,12 @@
 //! on a distorted bore's high spots asks more of a film between rigid
 //! surfaces than it can carry. With the elastic deflection of §12.3 on
 //! (`surface.elastic_deflection = true`, or `RINGLAB_CAMPAIGN_ELASTIC=1`
-//! for these tests) 11 of the 15 run (one core each, 300 s limit): all ten
-//! flexible and blow-by cases (5–50 s each) and the rigid ring of case 1;
-//! the rigid rings of cases 0 and 3 stop where the deformed film closes at
-//! the high spot (−15.9° and −0.9°; the asperity pressure is bounded at
-//! λ = 0), and cases 2 and 4 take longer than 300 s: docs/model.md §12.3,
+//! for these tests; one core each, 300 s limit) 12 of the 15 run: all ten
+//! flexible and blow-by cases (5–50 s each) and the rigid rings of cases 1
+//! and 3; the rigid ring of case 0 stops at −15.9°, a station's film having
+//! no finite pressure at any thinner film, and cases 2 and 4 take longer
+//! than 300 s. Of twenty more flexible and blow-by cases (20–29, 35–44)
+//! with EHL all twenty run (5–211 s): docs/model.md §12.3,
 //! "Where it stops today". Run them
 //! with `cargo test --release --test robustness_campaign -- --ignored`: the
 //! first 15 cases (each preset with each model once) on three cycles, then
@@ -145,7 +146,9 @@ fn a_rigid_ring_lands_on_a_heavily_distorted_bore() {
 /// 2/3/4 of 17.2/3.1/2.1 µm) with deflecting surfaces runs to the end
 /// (15 s on one core). Between rigid surfaces it stops at the film's load
 /// capacity; with EHL it stopped at −13.9° until the load continuation held
-/// the film's own rate of change fixed along its path (docs/model.md §12.3).
+/// the film's own rate of change fixed along its path (docs/model.md §12.3),
+/// and its high spot now closes at firing TDC, carried by the asperities
+/// past full contact (measured: 36.6 W, 454 MPa).
 #[test]
 fn a_rigid_ring_on_a_distorted_fired_bore_runs_with_deflecting_surfaces() {
     let mut c = case(SEED, 1);
@@ -156,5 +159,9 @@ fn a_rigid_ring_on_a_distorted_fired_bore_runs_with_deflecting_surfaces() {
         "case 1 with EHL: {} cycles, P_f {:.2} W, h_min {:.4} µm, p_max {:.0} MPa",
         s.cycles, s.mean_power_friction_W, s.min_h_um, s.max_film_pressure_MPa
     );
-    assert!(s.min_h_um > 0.0);
+    // Its high spot is in full contact at firing TDC: the mean planes
+    // meet (the reported smallest film is the contact film floored at 0,
+    // docs/model.md §12.3), the asperities carrying the load past λ = 0.
+    assert!(s.min_h_um >= 0.0 && s.max_film_pressure_MPa.is_finite());
+    assert!(s.mean_power_friction_W > 0.0);
 }

@@ -50,8 +50,16 @@ fn horner(c: &[f64; 6], x: f64) -> (f64, f64) {
     (v, d)
 }
 
-/// Seed polynomial F_5/2(λ) and its derivative, clamped at zero.
+/// Seed polynomial F_5/2(λ) and its derivative, clamped at zero; below
+/// λ = 0 (the mean planes crossing) the exact function's shape, scaled to
+/// the polynomial's value at 0 (their slopes there agree within 0.3 %; a
+/// C⁰ join).
 pub fn f52_polynomial(lambda: f64) -> (f64, f64) {
+    if lambda < 0.0 {
+        let (e0, _) = table_f52().eval(0.0);
+        let (e, de) = table_f52().eval(lambda);
+        return (F52_POLY[0] * e / e0, F52_POLY[0] * de / e0);
+    }
     if lambda > LAMBDA_CUT_F52 {
         return (0.0, 0.0);
     }
@@ -63,8 +71,15 @@ pub fn f52_polynomial(lambda: f64) -> (f64, f64) {
     }
 }
 
-/// Seed polynomial F_2(λ) and its derivative, clamped at zero.
+/// Seed polynomial F_2(λ) and its derivative, clamped at zero; below
+/// λ = 0 the exact function's shape scaled to the polynomial at 0 (slopes
+/// within 0.7 %; a C⁰ join).
 pub fn f2_polynomial(lambda: f64) -> (f64, f64) {
+    if lambda < 0.0 {
+        let (e0, _) = table_f2().eval(0.0);
+        let (e, de) = table_f2().eval(lambda);
+        return (F2_POLY[0] * e / e0, F2_POLY[0] * de / e0);
+    }
     if lambda > LAMBDA_CUT_F2 {
         return (0.0, 0.0);
     }
@@ -117,6 +132,10 @@ pub fn f_exact_quadrature(n: f64, lambda: f64) -> f64 {
 }
 
 const TABLE_MAX: f64 = 8.0;
+/// The table's lower end: 6σ of interpenetration of the mean planes (the
+/// asperity pressure there is ~10³ times its value at λ = 0); below it
+/// the last slope is continued linearly.
+const TABLE_MIN: f64 = -6.0;
 const TABLE_STEP: f64 = 0.005;
 
 struct Table {
@@ -126,11 +145,11 @@ struct Table {
 
 impl Table {
     fn build(n: f64) -> Self {
-        let m = (TABLE_MAX / TABLE_STEP).round() as usize + 1;
+        let m = ((TABLE_MAX - TABLE_MIN) / TABLE_STEP).round() as usize + 1;
         let mut f = Vec::with_capacity(m);
         let mut df = Vec::with_capacity(m);
         for i in 0..m {
-            let l = i as f64 * TABLE_STEP;
+            let l = TABLE_MIN + i as f64 * TABLE_STEP;
             f.push(f_exact_quadrature(n, l));
             df.push(-n * f_exact_quadrature(n - 1.0, l));
         }
@@ -141,8 +160,11 @@ impl Table {
         if lambda >= TABLE_MAX {
             return (0.0, 0.0);
         }
-        let l = lambda.max(0.0);
-        let u = l / TABLE_STEP;
+        if lambda < TABLE_MIN {
+            let (f0, d0) = (self.f[0], self.df[0]);
+            return (f0 + d0 * (lambda - TABLE_MIN), d0);
+        }
+        let u = (lambda - TABLE_MIN) / TABLE_STEP;
         let i = (u.floor() as usize).min(self.f.len() - 2);
         let t = u - i as f64;
         let (f0, f1) = (self.f[i], self.f[i + 1]);
@@ -275,6 +297,11 @@ pub struct PreparedAsperity {
 }
 
 impl PreparedAsperity {
+    /// σ (m).
+    pub fn sigma_m(&self) -> f64 {
+        1.0 / self.inv_sigma
+    }
+
     /// Contact at local film thickness `h_m` (m).
     #[inline]
     pub fn at(&self, h_m: f64) -> AsperityPoint {

@@ -96,6 +96,9 @@ pub struct Conjunction {
     h0: Vec<f64>,
     /// Film of the last evaluation (deformed with elastic surfaces).
     h: Vec<f64>,
+    /// The asperities' film: `h`, or with elastic surfaces the contact film
+    /// (mean-plane separation), of which `h` is the floored Reynolds film.
+    h_contact: Vec<f64>,
     asperity: PreparedAsperity,
     boundary: BoundaryFriction,
     /// The node where h_s = 0 (the profile's apex on the grid).
@@ -119,6 +122,7 @@ impl Conjunction {
             solver,
             h0: h_s.clone(),
             h_s,
+            h_contact: h.clone(),
             h,
             asperity: asperity.prepared(),
             boundary,
@@ -335,13 +339,16 @@ impl Conjunction {
         if let Some(h) = self.solver.deformed_film_m() {
             self.h.copy_from_slice(h);
         }
+        if let Some(h) = self.solver.contact_film_m() {
+            self.h_contact.copy_from_slice(h);
+        }
         let w = self.solver.weights_m();
         let dh = self.solver.film_sensitivity();
         let mut w_a = 0.0;
         let mut dw_a = 0.0;
         let mut h_min = f64::INFINITY;
-        for (i, (&h, &wgt)) in self.h.iter().zip(w).enumerate() {
-            h_min = h_min.min(h);
+        for (i, (&h, &wgt)) in self.h_contact.iter().zip(w).enumerate() {
+            h_min = h_min.min(h.max(0.0));
             let a = self.asperity.at(h);
             w_a += wgt * a.pressure_pa;
             dw_a += wgt * a.dpressure_dh * dh.map_or(1.0, |d| d[i]);
@@ -367,10 +374,12 @@ impl Conjunction {
         let phi = self.solver.film_fraction();
         let mut ae = 0.0;
         let mut fv = 0.0;
+        let elastic = self.is_elastic();
         for i in 0..n {
             let wgt = w[i];
             let h = self.h[i];
-            let frac = self.asperity.at(h).area_fraction.min(1.0);
+            let hc = if elastic { self.h_contact[i] } else { h };
+            let frac = self.asperity.at(hc).area_fraction.min(1.0);
             ae += wgt * frac;
             let dpdx = self.solver.pressure_gradient_pa_m(i);
             let tau = -0.5 * h * dpdx + phi[i] * eta[i] * st.sliding_m_s / h;

@@ -406,6 +406,13 @@ impl ReynoldsSolver {
         self.elastic.as_ref().map(|c| c.h.as_slice())
     }
 
+    /// The contact film of the last solve (m), when the surfaces deform:
+    /// the mean planes' separation, which the asperities see; negative
+    /// where they interpenetrate (the deformed film is it floored).
+    pub fn contact_film_m(&self) -> Option<&[f64]> {
+        self.elastic.as_ref().map(|c| c.contact_film())
+    }
+
     /// dh_i/dc of the last solve (−), when the surfaces deform: the change of
     /// the deformed film at each node with the clearance (1 for rigid
     /// surfaces).

@@ -34,6 +34,7 @@ impl Coupling {
             dp: vec![0.0; n],
             p_save: vec![0.0; n],
             h_save: vec![0.0; n],
+            hc: vec![0.0; n],
             work: vec![0.0; n],
             work2: vec![0.0; n + 1],
             zt: Vec::new(),
@@ -106,6 +107,7 @@ impl Coupling {
 
     pub(super) fn set_rigid(&mut self, h0: &[f64], ratio: f64) {
         self.h.copy_from_slice(h0);
+        self.hc.copy_from_slice(h0);
         self.blend = 0.0;
         self.ratio = ratio;
         self.max_defl = 0.0;
@@ -167,17 +169,32 @@ impl Coupling {
     pub(super) fn deform(&mut self, h0: &[f64]) -> bool {
         let n = self.film.len();
         let s = self.blend;
+        let hf = self.floor_m();
         let mut feasible = true;
         let mut dmax = 0.0_f64;
         for i in 0..n {
             let d = s * self.delta[i];
             let v = h0[i] + d;
-            self.h[i] = v;
+            self.hc[i] = v;
+            self.h[i] = floored(v, hf).0;
             dmax = dmax.max(d.abs());
-            feasible &= v > 0.0 && v.is_finite();
+            feasible &= v.is_finite() && (hf > 0.0 || v > 0.0);
         }
         self.max_defl = dmax;
         feasible
+    }
+
+    /// The Reynolds film's floor h_f (m): `FILM_FLOOR_SIGMA` σ with
+    /// asperity contact, 0 (none) without.
+    pub(super) fn floor_m(&self) -> f64 {
+        self.film
+            .asperity()
+            .map_or(0.0, |a| FILM_FLOOR_SIGMA * a.sigma_m())
+    }
+
+    /// The contact film (mean-plane separation) of the last refresh (m).
+    pub(in crate::physics::reynolds) fn contact_film(&self) -> &[f64] {
+        &self.hc
     }
 
     /// r = max_i δ_i / h_m,i, the deflection relative to the rigid-body
@@ -252,7 +269,7 @@ impl Coupling {
             }
             Some(asp) => {
                 // x = film(h0, s (work + (1/E') G a(x))).
-                if !(self.has_film && self.h.iter().all(|&v| v > 0.0 && v.is_finite())) {
+                if !(self.has_film && self.hc.iter().all(|&v| v.is_finite())) {
                     self.delta.copy_from_slice(&self.work);
                     self.deform(h0);
                 }
@@ -268,7 +285,7 @@ impl Coupling {
                     self.asp_nodes.clear();
                     self.asp_slope.clear();
                     for j in 0..n {
-                        let pt = asp.at(self.h[j].max(0.0));
+                        let pt = asp.at(self.hc[j]);
                         self.q[j] = pt.pressure_pa;
                         if pt.pressure_pa > 0.0 || pt.dpressure_dh != 0.0 {
                             alo = alo.min(j);
@@ -282,16 +299,16 @@ impl Coupling {
                         self.delta[i] += self.work[i];
                     }
                     // The film this deflection gives, and the residual.
-                    self.h_save.copy_from_slice(&self.h);
+                    self.h_save.copy_from_slice(&self.hc);
                     if !self.deform(h0) {
                         // Keep iterating from the new film only if finite.
-                        if !self.h.iter().all(|v| v.is_finite()) {
+                        if !self.hc.iter().all(|v| v.is_finite()) {
                             return false;
                         }
                     }
                     let mut res_max = 0.0_f64;
                     for i in 0..n {
-                        let r = self.h_save[i] - self.h[i];
+                        let r = self.h_save[i] - self.hc[i];
                         self.work2[i] = r;
                         res_max = res_max.max(r.abs());
                     }
@@ -300,7 +317,7 @@ impl Coupling {
                     }
                     // Relative to the smallest film (the deformed one: the
                     // rigid-body film may be negative).
-                    let h_scale = min_film(&self.h_save);
+                    let h_scale = min_film(&self.h);
                     if res_max <= FILM_TOL * h_scale {
                         converged = true;
                         break;
@@ -343,7 +360,11 @@ impl Coupling {
                                 } else {
                                     nodes.iter().zip(&ya).map(|(&j, &y)| row[j] * y).sum()
                                 };
-                                self.h[i] = self.h_save[i] - self.work2[i] + c * acc;
+                                self.hc[i] = self.h_save[i] - self.work2[i] + c * acc;
+                            }
+                            let hf = self.floor_m();
+                            for i in 0..n {
+                                self.h[i] = floored(self.hc[i], hf).0;
                             }
                         }
                         self.asp_nodes = nodes;
@@ -352,14 +373,17 @@ impl Coupling {
                             return false;
                         }
                     }
-                    if !self.h.iter().all(|&v| v.is_finite()) {
+                    if !self.hc.iter().all(|&v| v.is_finite()) {
                         return false;
                     }
                 }
                 if !converged {
                     return false;
                 }
-                self.h.iter().all(|&v| v > 0.0 && v.is_finite())
+                let hf = self.floor_m();
+                self.hc
+                    .iter()
+                    .all(|&v| v.is_finite() && (hf > 0.0 || v > 0.0))
             }
         };
         self.ratio = self.relative_deflection(h0);
@@ -391,7 +415,7 @@ impl Coupling {
             return true;
         };
         for j in 0..n {
-            let d = asp.at(self.h[j]).dpressure_dh;
+            let d = asp.at(self.hc[j]).dpressure_dh;
             if d != 0.0 {
                 self.asp_nodes.push(j);
                 self.asp_slope.push(d);

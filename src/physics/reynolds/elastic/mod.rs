@@ -252,6 +252,11 @@ pub(super) struct Coupling {
     dp: Vec<f64>,
     p_save: Vec<f64>,
     h_save: Vec<f64>,
+    /// The contact film: the mean planes' separation c + h_s + s δ (m),
+    /// negative where the surfaces' asperities interpenetrate (λ < 0); the
+    /// asperity pressure's argument. `h`, the Reynolds film, is it floored
+    /// smoothly at `FILM_FLOOR_SIGMA` σ (`floored`).
+    hc: Vec<f64>,
     work: Vec<f64>,
     work2: Vec<f64>,
     /// Zᵀ of the last `film_jacobian` (asperity nodes × n).
@@ -275,10 +280,64 @@ pub(super) struct Coupling {
     sol_w: f64,
 }
 
+/// The Reynolds film's floor as a fraction of σ: the film equation sees
+/// h = h_c above 2 h_f, and below it h = h_f + h_f e^((h_c − 2h_f)/h_f), a
+/// C¹ floor at h_f (value and slope continuous at 2 h_f, the slope falling
+/// to 0 as the contact film h_c, the mean planes' separation, falls below
+/// zero), so that the film equation stays defined while the asperities, at
+/// h_c, carry the load past λ = 0. Films thicker than 2 h_f (0.1 σ) are
+/// the contact film itself, exactly.
+pub(super) const FILM_FLOOR_SIGMA: f64 = 0.05;
+
+/// The floored Reynolds film of contact film `hc` with floor `hf` (m) and
+/// its slope dh/dh_c; no floor (hf = 0): the contact film itself.
+#[inline]
+pub(super) fn floored(hc: f64, hf: f64) -> (f64, f64) {
+    if hf <= 0.0 || hc >= 2.0 * hf {
+        return (hc, 1.0);
+    }
+    let e = ((hc - 2.0 * hf) / hf).exp();
+    (hf * (1.0 + e), e)
+}
+
 /// What a dense Newton solve holds fixed: the clearance (the problem as
 /// given), or the load, with the clearance an unknown (`Coupling::shift`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) enum Mode {
     Clearance,
     Load(f64),
+}
+
+#[cfg(test)]
+mod tests {
+    use super::floored;
+
+    /// The Reynolds film's floor: the contact film itself from 2 h_f up
+    /// (bit for bit), C¹ at 2 h_f, above h_f and tending to it (with a
+    /// vanishing slope) as the contact film falls far below zero.
+    #[test]
+    fn the_film_floor_is_c1_and_exact_above_twice_the_floor() {
+        let hf = 2e-8;
+        for k in 0..100 {
+            let hc = 2.0 * hf * (1.0 + 0.37 * k as f64);
+            assert_eq!(floored(hc, hf), (hc, 1.0));
+        }
+        let (below, above) = (floored(2.0 * hf * (1.0 - 1e-12), hf), floored(2.0 * hf, hf));
+        assert!((below.0 - above.0).abs() < 1e-9 * hf);
+        assert!((below.1 - above.1).abs() < 1e-9);
+        let mut last = floored(2.0 * hf, hf).0;
+        for k in 1..400 {
+            let hc = 2.0 * hf - 1e-9 * k as f64;
+            let (h, s) = floored(hc, hf);
+            assert!(h > hf && h < last && s > 0.0 && s < 1.0, "at {hc}");
+            // Its slope is the derivative of its value.
+            let e = 1e-14;
+            let fd = (floored(hc + e, hf).0 - floored(hc - e, hf).0) / (2.0 * e);
+            assert!((fd - s).abs() < 1e-5, "slope {s} against {fd}");
+            last = h;
+        }
+        assert!(floored(-1e-6, hf).0 - hf < 1e-20);
+        // No asperity model, no floor.
+        assert_eq!(floored(-1e-7, 0.0), (-1e-7, 1.0));
+    }
 }

@@ -41,6 +41,17 @@ impl ReynoldsSolver {
             // The deflection's rate in the squeeze term (`deformation_rate`).
             c.bc[i] += self.wgt[i] * r0 * a_def;
         }
+        // The slopes are the Reynolds film's; the Newton system moves the
+        // contact film (dh/dp, dh/dc are its): the floor's slope between.
+        let hf = c.floor_m();
+        if hf > 0.0 {
+            let s = |j: usize| floored(c.hc[j], hf).1;
+            for i in 1..self.n - 1 {
+                c.bl[i] *= s(i - 1);
+                c.bc[i] *= s(i);
+                c.br[i] *= s(i + 1);
+            }
+        }
     }
 
     /// ½|Φ|² (+ ½((∫p − W)/b)² for a prescribed load) from the residual of

@@ -78,7 +78,7 @@ impl ReynoldsSolver {
             for j in 0..n {
                 let mut dq = if self.p[j] > p_ref { dp[j] } else { 0.0 };
                 if let Some(a) = &asp {
-                    dq += a.at(c.h[j]).dpressure_dh * x[j];
+                    dq += a.at(c.hc[j]).dpressure_dh * x[j];
                 }
                 c.q[j] = dq;
                 if dq != 0.0 {
