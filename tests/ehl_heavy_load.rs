@@ -41,6 +41,20 @@ fn profile(s: &ReynoldsSolver) -> Vec<f64> {
     .sample(s.nodes_m())
 }
 
+/// The presets' steel ring on a steel liner: E' and the seed's
+/// Greenwood–Tripp surface (σ 0.4 µm, ξκσ 0.00369, σ/κ 0.0854).
+fn steel_on_steel() -> (f64, AsperityModel) {
+    let e = AsperityModel::composite_modulus(203e9, 0.3, 203e9, 0.3);
+    let asperity = AsperityModel {
+        sigma_m: 0.4e-6,
+        xi_kappa_sigma: 0.00369,
+        sigma_over_kappa: 0.0854,
+        composite_modulus_pa: e,
+        functions: GtFunctions::Polynomial,
+    };
+    (e, asperity)
+}
+
 fn problem(h: &[f64], c: f64) -> FilmProblem<'_> {
     let rate = 2.4e4;
     FilmProblem {
@@ -59,14 +73,7 @@ fn problem(h: &[f64], c: f64) -> FilmProblem<'_> {
 
 #[test]
 fn load_beyond_the_rigid_limit_is_carried() {
-    let e = AsperityModel::composite_modulus(203e9, 0.3, 203e9, 0.3);
-    let asperity = AsperityModel {
-        sigma_m: 0.4e-6,
-        xi_kappa_sigma: 0.00369,
-        sigma_over_kappa: 0.0854,
-        composite_modulus_pa: e,
-        functions: GtFunctions::Polynomial,
-    };
+    let (e, asperity) = steel_on_steel();
     let mut rigid = ReynoldsSolver::clustered(N, B, 0.0);
     let hs = profile(&rigid);
     let apex = (0..N).fold(0, |k, i| if hs[i] < hs[k] { i } else { k });
@@ -159,14 +166,7 @@ fn load_and_clearance_formulations_agree() {
 /// scale; 1e−8 on the load leaves room for the different paths).
 #[test]
 fn a_cold_heavily_loaded_film_in_a_short_step_is_found() {
-    let e = AsperityModel::composite_modulus(203e9, 0.3, 203e9, 0.3);
-    let asperity = AsperityModel {
-        sigma_m: 0.4e-6,
-        xi_kappa_sigma: 0.00369,
-        sigma_over_kappa: 0.0854,
-        composite_modulus_pa: e,
-        functions: GtFunctions::Polynomial,
-    };
+    let (e, asperity) = steel_on_steel();
     let solve = |dsq: f64| {
         let mut s = ReynoldsSolver::clustered(N, B, 0.0);
         let hs = profile(&s);
