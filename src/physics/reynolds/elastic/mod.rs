@@ -254,8 +254,9 @@ pub(super) struct Coupling {
     h_save: Vec<f64>,
     /// The contact film: the mean planes' separation c + h_s + s δ (m),
     /// negative where the surfaces' asperities interpenetrate (λ < 0); the
-    /// asperity pressure's argument. `h`, the Reynolds film, is it floored
-    /// smoothly at `FILM_FLOOR_SIGMA` σ (`floored`).
+    /// asperity pressure's argument. `h`, the Reynolds film, equals it
+    /// above 2 h_f and is floored (C¹) at h_f = `FILM_FLOOR_SIGMA` σ below
+    /// (`floored`).
     hc: Vec<f64>,
     work: Vec<f64>,
     work2: Vec<f64>,
