@@ -179,6 +179,33 @@ fn distorted_bore_opens_the_ring_face_near_tdc() {
     assert!(s.face_leak_kg_per_cycle > 0.0 && s.face_leak_share > 0.0);
     // The summary's mass is Σ ṁ Δt over the same frames.
     assert!((s.face_leak_kg_per_cycle - face_kg).abs() <= 1e-12 * face_kg);
+    // Forward and reverse parts (docs/model.md §12.4): the face's two parts
+    // net to its mass exactly (the same sums, split by sign) ...
+    let face_net = s.face_forward_kg_per_cycle - s.face_reverse_kg_per_cycle;
+    assert!(s.face_forward_kg_per_cycle > 0.0 && s.face_reverse_kg_per_cycle >= 0.0);
+    assert!((face_net - face_kg).abs() <= 1e-12 * s.face_forward_kg_per_cycle);
+    // ... and the top ring's net into the second land is the blow-by over a
+    // periodic cycle, up to the change of the mass held in V3 from one
+    // cycle to the next. The cycle is periodic to 1e-4 of the state here,
+    // and V3 holds less than the cycle's blow-by: 1 % bounds it.
+    let top_net = s.top_ring_forward_kg_per_cycle - s.top_ring_reverse_kg_per_cycle;
+    println!(
+        "top ring: {:.3e} kg forward, {:.3e} kg back, net {:.3e} kg; blow-by {:.3e} kg",
+        s.top_ring_forward_kg_per_cycle,
+        s.top_ring_reverse_kg_per_cycle,
+        top_net,
+        s.blowby_kg_per_cycle
+    );
+    assert!(
+        s.top_ring_reverse_kg_per_cycle > 0.0,
+        "the motored cycle sent no gas back past the top ring"
+    );
+    assert!(
+        (top_net - s.blowby_kg_per_cycle).abs() <= 0.01 * s.blowby_kg_per_cycle,
+        "net {top_net:.4e} kg against blow-by {:.4e} kg",
+        s.blowby_kg_per_cycle
+    );
+    assert!(s.top_ring_forward_l_min > s.blowby_l_min);
     // Where the face leaks most: around TDC (U → 0, P1 high).
     assert!(
         peak.1.abs() <= 90.0,

@@ -247,6 +247,15 @@ fn print_report(r: &CycleResult, p: &crate::model::Params) {
             sig(s.blowby_l_min, 3),
             100.0 * s.fraction_lower_flank
         );
+        println!(
+            "past the top ring: {} L/min into the second land, {} L/min back (reverse blow-by); \
+             face path {} % of the forward and {} % of the reverse gas, open over {} % of the ring on average",
+            sig(s.top_ring_forward_l_min, 3),
+            sig(s.top_ring_reverse_l_min, 3),
+            sig(100.0 * share(s.face_forward_kg_per_cycle, s.top_ring_forward_kg_per_cycle), 3),
+            sig(100.0 * share(s.face_reverse_kg_per_cycle, s.top_ring_reverse_kg_per_cycle), 3),
+            sig(100.0 * s.mean_face_open_fraction, 3)
+        );
     }
     if s.mean_strain_energy_J.is_finite() {
         println!(
@@ -262,4 +271,13 @@ fn print_report(r: &CycleResult, p: &crate::model::Params) {
         s.mean_balance_iterations,
         s.wall_time_s
     );
+}
+
+/// `part / whole`, 0 where the whole is not positive (no gas went that way).
+fn share(part: f64, whole: f64) -> f64 {
+    if whole > 0.0 {
+        part / whole
+    } else {
+        0.0
+    }
 }

@@ -116,7 +116,7 @@ fn csv_row(case: &[(String, String)], s: &Summary) -> String {
 }
 
 /// The summary columns of sweep.csv, after the varied keys.
-pub const SUMMARY_COLUMNS: [&str; 19] = [
+pub const SUMMARY_COLUMNS: [&str; 22] = [
     "mean_power_friction_W",
     "mean_power_viscous_W",
     "mean_power_boundary_W",
@@ -133,6 +133,9 @@ pub const SUMMARY_COLUMNS: [&str; 19] = [
     "gas_to_friction_ratio",
     "blowby_kg_per_cycle",
     "blowby_l_min",
+    "top_ring_forward_l_min",
+    "top_ring_reverse_l_min",
+    "face_leak_share",
     "cycles",
     "periodicity_residual",
     "wall_time_s",
@@ -157,6 +160,9 @@ pub fn summary_columns(s: &Summary) -> Vec<(&'static str, f64)> {
         s.gas_to_friction_ratio,
         s.blowby_kg_per_cycle,
         s.blowby_l_min,
+        s.top_ring_forward_l_min,
+        s.top_ring_reverse_l_min,
+        s.face_leak_share,
         s.cycles as f64,
         s.periodicity_residual,
         s.wall_time_s,

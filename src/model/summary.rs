@@ -102,6 +102,23 @@ pub struct Summary {
     pub face_leak_share: f64,
     /// Cycle-mean share of the circumference open to the face flow (−).
     pub mean_face_open_fraction: f64,
+    /// Gas that crossed the top ring into the second land (V3) per cycle,
+    /// by any of its three paths (lower flank, end gap, face):
+    /// `Σ_paths Σ_steps Δt max(ṁ_path, 0)` (kg).
+    pub top_ring_forward_kg_per_cycle: f64,
+    /// Reverse blow-by: gas that went back from the second land past the top
+    /// ring, `Σ_paths Σ_steps Δt max(−ṁ_path, 0)` (kg). Over a periodic
+    /// cycle forward − reverse is the blow-by into the crankcase.
+    pub top_ring_reverse_kg_per_cycle: f64,
+    /// [`Self::top_ring_forward_kg_per_cycle`] as a volume flow at
+    /// 101 325 Pa and 293.15 K (L/min).
+    pub top_ring_forward_l_min: f64,
+    /// [`Self::top_ring_reverse_kg_per_cycle`] at 101 325 Pa, 293.15 K (L/min).
+    pub top_ring_reverse_l_min: f64,
+    /// Face path alone: gas past the face into the second land per cycle,
+    /// `Σ Δt max(ṁ_face, 0)`, and back, `Σ Δt max(−ṁ_face, 0)` (kg).
+    pub face_forward_kg_per_cycle: f64,
+    pub face_reverse_kg_per_cycle: f64,
     /// Mass-conserving film: the share of the cycle's steps with a starved
     /// inlet (inlet film fraction below 1) (−); NaN for Swift–Stieber.
     pub starved_fraction: f64,
@@ -256,7 +273,8 @@ pub fn summarize(frames: &[Frame], ctx: &SummaryContext<'_>) -> Summary {
     let blowby: f64 = frames.iter().map(|f| f.blowby_step_kg).sum();
     // L/min at 101 325 Pa, 293.15 K; a four-stroke runs rpm/2 cycles a minute.
     let rho_std = 101_325.0 / (ctx.gas_constant_j_kg_k * 293.15);
-    let blowby_l_min = blowby / rho_std * 1e3 * ctx.speed_rpm / 2.0;
+    let l_min = |kg_per_cycle: f64| kg_per_cycle / rho_std * 1e3 * ctx.speed_rpm / 2.0;
+    let blowby_l_min = l_min(blowby);
     // Net mass per cycle of a path: Σ ṁ Δt, the step-mean flows times the
     // uniform step.
     let dt = ctx.cycle_time_s / n;
@@ -264,6 +282,28 @@ pub fn summarize(frames: &[Frame], ctx: &SummaryContext<'_>) -> Summary {
         |path: GasPath| -> f64 { frames.iter().map(|f| f.mdot_kg_s[path.index()] * dt).sum() };
     let face_kg = path_mass(GasPath::RingFace);
     let into_v3 = path_mass(GasPath::LowerFlank) + path_mass(GasPath::TopRingGap) + face_kg;
+    // The signed parts of a per-step flow, Σ Δt max(±ṁ, 0) (kg).
+    // NaN for the models without the gas network (their flows are NaN).
+    let split = |flow: &dyn Fn(&Frame) -> f64| -> (f64, f64) {
+        frames.iter().fold((f64::NAN, f64::NAN), |(fwd, rev), f| {
+            let m = flow(f);
+            if m.is_finite() {
+                (
+                    fwd.max(0.0) + m.max(0.0) * dt,
+                    rev.max(0.0) + (-m).max(0.0) * dt,
+                )
+            } else {
+                (fwd, rev)
+            }
+        })
+    };
+    let (flank_fwd, flank_rev) = split(&|f: &Frame| f.mdot_kg_s[GasPath::LowerFlank.index()]);
+    let (gap_fwd, gap_rev) = split(&|f: &Frame| f.mdot_kg_s[GasPath::TopRingGap.index()]);
+    let (face_fwd, face_rev) = split(&|f: &Frame| f.mdot_kg_s[GasPath::RingFace.index()]);
+    let (top_fwd, top_rev) = (
+        flank_fwd + gap_fwd + face_fwd,
+        flank_rev + gap_rev + face_rev,
+    );
     Summary {
         mean_power_gas_W: p_gas,
         gas_to_friction_ratio: p_gas / p_f,
@@ -276,6 +316,12 @@ pub fn summarize(frames: &[Frame], ctx: &SummaryContext<'_>) -> Summary {
             f64::NAN
         },
         mean_face_open_fraction: mean(frames, |f| f.face_open_fraction),
+        top_ring_forward_kg_per_cycle: top_fwd,
+        top_ring_reverse_kg_per_cycle: top_rev,
+        top_ring_forward_l_min: l_min(top_fwd),
+        top_ring_reverse_l_min: l_min(top_rev),
+        face_forward_kg_per_cycle: face_fwd,
+        face_reverse_kg_per_cycle: face_rev,
         starved_fraction: starved_fraction(frames),
         oil_mass_balance_error: oil_balance_error(frames),
         mean_oil_left_um: finite_mean(frames, |f| f.oil_left_m) * 1e6,
