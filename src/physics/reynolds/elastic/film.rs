@@ -290,8 +290,11 @@ impl Coupling {
                         if pt.pressure_pa > 0.0 || pt.dpressure_dh != 0.0 {
                             alo = alo.min(j);
                             ahi = j;
-                            self.asp_nodes.push(j);
-                            self.asp_slope.push(pt.dpressure_dh);
+                            if c * self.film.row(j)[j] * pt.dpressure_dh.abs() >= ASPERITY_BLOCK_MIN
+                            {
+                                self.asp_nodes.push(j);
+                                self.asp_slope.push(pt.dpressure_dh);
+                            }
                         }
                     }
                     self.film.apply(&self.q, alo, ahi, inv_e, &mut self.delta);
@@ -416,7 +419,7 @@ impl Coupling {
         };
         for j in 0..n {
             let d = asp.at(self.hc[j]).dpressure_dh;
-            if d != 0.0 {
+            if d != 0.0 && c * self.film.row(j)[j] * d.abs() >= ASPERITY_BLOCK_MIN {
                 self.asp_nodes.push(j);
                 self.asp_slope.push(d);
             }

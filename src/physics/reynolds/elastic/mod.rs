@@ -194,6 +194,19 @@ const NEWTON_FLOOR: f64 = 1e-8;
 /// Tolerance of the implicit asperity film (relative to the smallest film).
 const FILM_TOL: f64 = 1e-12;
 
+/// Smallest local coupling `C G_jj |dp_a/dh|_j` (−) of a node's asperity
+/// stiffness with its own deflection for the node to join the asperity
+/// block of the film's Newton solves (`film_at`, `film_jacobian`). The
+/// Greenwood–Tripp pressure falls like a Gaussian tail with λ, so on a
+/// barrel face only the nodes near the contact matter: nodes above the
+/// threshold are typically a third of the face, and the block's LU (m³)
+/// is a small part of what it was. A node left out still has its asperity
+/// pressure in the deflection (every node's pressure is applied); only the
+/// linearisation drops it: each such node changes (I − C G Q_h) by less
+/// than 1e-9 relative, so all of them together by less than n · 1e-9 =
+/// 1e-7, below the Newton tolerances, which test the residual itself.
+const ASPERITY_BLOCK_MIN: f64 = 1e-9;
+
 /// The smallest film (m): the clearance, kept by the deflection.
 pub(super) fn min_film(h: &[f64]) -> f64 {
     h.iter().copied().fold(f64::INFINITY, f64::min)
