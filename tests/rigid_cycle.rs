@@ -104,6 +104,11 @@ fn plausible_film_and_losses() {
     assert!(tdc < 3.0, "λ near firing TDC {tdc}");
     let s = &r.summary;
     assert!(s.mean_power_friction_W > 1.0 && s.mean_power_friction_W < 500.0);
+    // Between rigid surfaces the contact film is the film itself (no
+    // interpenetration past λ = 0, docs/model.md §12.3).
+    assert!(r.frames.iter().all(|f| f.h_contact_min_m == f.h_min_m));
+    assert_eq!(s.min_contact_film_um, s.min_h_um);
+    assert_eq!(s.fraction_full_contact, 0.0);
     assert!(
         (s.mean_power_viscous_W + s.mean_power_boundary_W - s.mean_power_friction_W).abs()
             < 1e-6 * s.mean_power_friction_W

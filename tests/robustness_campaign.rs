@@ -144,7 +144,7 @@ fn a_rigid_ring_lands_on_a_heavily_distorted_bore() {
 
 /// Case 1 (the rigid ring on the fired 3000 rpm preset at 8104 rpm, orders
 /// 2/3/4 of 17.2/3.1/2.1 µm) with deflecting surfaces runs to the end
-/// (15 s on one core). Between rigid surfaces it stops at the film's load
+/// (75–100 s on one core). Between rigid surfaces it stops at the film's load
 /// capacity; with EHL it stopped at −13.9° until the load continuation held
 /// the film's own rate of change fixed along its path (docs/model.md §12.3),
 /// and its high spot now closes at firing TDC, carried by the asperities
@@ -164,4 +164,14 @@ fn a_rigid_ring_on_a_distorted_fired_bore_runs_with_deflecting_surfaces() {
     // docs/model.md §12.3), the asperities carrying the load past λ = 0.
     assert!(s.min_h_um >= 0.0 && s.max_film_pressure_MPa.is_finite());
     assert!(s.mean_power_friction_W > 0.0);
+    // The contact film says how far: negative (the asperities
+    // interpenetrate; measured 0.113 µm at one step of 720), the smallest
+    // film reported as 0 there, and the share of such steps small.
+    println!(
+        "contact film {:.4} µm, mean planes in contact over {:.2} % of the cycle",
+        s.min_contact_film_um,
+        100.0 * s.fraction_full_contact
+    );
+    assert!(s.min_contact_film_um < 0.0 && s.min_h_um == 0.0);
+    assert!(s.fraction_full_contact > 0.0 && s.fraction_full_contact < 0.1);
 }

@@ -232,6 +232,14 @@ fn print_report(r: &CycleResult, p: &crate::model::Params) {
         s.min_h_crank_deg,
         100.0 * s.fraction_mixed
     );
+    if s.min_contact_film_um <= 0.0 {
+        println!(
+            "full contact: the mean planes meet over {} % of the cycle, the asperities interpenetrating by up to {} µm \
+             and carrying the load there (the film equation sees a floored film)",
+            sig(100.0 * s.fraction_full_contact, 2),
+            sig(-s.min_contact_film_um, 3)
+        );
+    }
     println!(
         "mean |friction|: −45…45° {} N, −45…0° {} N, 0…45° {} N",
         sig(s.mean_abs_friction_m45_45_N, 4),

@@ -32,6 +32,10 @@ pub struct Frame {
     pub h_min_m: f64,
     /// Smallest film ratio λ = h/σ (−).
     pub lambda_min: f64,
+    /// Smallest contact film over the face and circumference (m): the mean
+    /// planes' separation, negative where the asperities interpenetrate
+    /// (elastic surfaces past full contact); h_min between rigid surfaces.
+    pub h_contact_min_m: f64,
     /// Hydrodynamic load of the whole ring W_h (N).
     pub w_hydro_n: f64,
     /// Asperity load W_a (N).
@@ -130,6 +134,7 @@ impl Frame {
             liner_temp_k: nan,
             h_m_m: nan,
             h_min_m: nan,
+            h_contact_min_m: nan,
             lambda_min: nan,
             w_hydro_n: nan,
             w_asperity_n: nan,

@@ -257,6 +257,7 @@ impl RigidRing {
         let c = self.rc.circ;
         frame.h_m_m = root.h;
         frame.h_min_m = loads.h_min_m;
+        frame.h_contact_min_m = loads.h_contact_min_m;
         frame.lambda_min = loads.h_min_m / self.rc.sigma;
         frame.w_hydro_n = loads.w_hydro * c;
         frame.w_asperity_n = loads.w_asperity * c;

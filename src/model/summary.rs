@@ -37,6 +37,13 @@ pub struct Summary {
     pub min_lambda: f64,
     /// Fraction of the cycle in mixed or boundary lubrication, λ < 3 (−).
     pub fraction_mixed: f64,
+    /// Smallest contact film over the cycle (µm): the mean planes'
+    /// separation, negative where the asperities interpenetrate past full
+    /// contact (elastic surfaces); the smallest film between rigid ones.
+    pub min_contact_film_um: f64,
+    /// Share of the cycle's steps with the mean planes in contact
+    /// somewhere (contact film ≤ 0) (−).
+    pub fraction_full_contact: f64,
     /// Mean |f_t| over −45…45° (N).
     pub mean_abs_friction_m45_45_N: f64,
     /// Mean |f_t| over −45…0° (N).
@@ -351,6 +358,13 @@ pub fn summarize(frames: &[Frame], ctx: &SummaryContext<'_>) -> Summary {
         min_h_crank_deg: min_h_deg,
         min_lambda,
         fraction_mixed: mixed,
+        min_contact_film_um: frames
+            .iter()
+            .map(|f| f.h_contact_min_m)
+            .fold(f64::INFINITY, f64::min)
+            * 1e6,
+        fraction_full_contact: frames.iter().filter(|f| f.h_contact_min_m <= 0.0).count() as f64
+            / n,
         mean_abs_friction_m45_45_N: mean_over(frames, -45.0, 45.0, |f| f.friction_total_n.abs()),
         mean_abs_friction_m45_0_N: mean_over(frames, -45.0, 0.0, |f| f.friction_total_n.abs()),
         mean_abs_friction_0_45_N: mean_over(frames, 0.0, 45.0, |f| f.friction_total_n.abs()),

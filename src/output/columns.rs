@@ -70,6 +70,7 @@ pub const COLUMNS: &[Column] = &[
     col!("h_m_um", true, false, |f| f.h_m_m * 1e6),
     col!("h_min_um", true, false, |f| f.h_min_m * 1e6),
     col!("lambda_min", true, false, |f| f.lambda_min),
+    col!("h_contact_min_um", true, false, |f| f.h_contact_min_m * 1e6),
     col!("w_hydro_N", true, false, |f| f.w_hydro_n),
     col!("w_asperity_N", true, false, |f| f.w_asperity_n),
     col!("load_applied_N", true, false, |f| f.load_applied_n),

@@ -82,6 +82,11 @@ pub struct StationLoads {
     pub friction_boundary: f64,
     /// Smallest film thickness across the face (m).
     pub h_min_m: f64,
+    /// Smallest contact film across the face (m): the separation of the
+    /// surfaces' mean planes, negative where their asperities
+    /// interpenetrate past full contact (λ < 0, elastic surfaces:
+    /// docs/model.md §12.3); h_min_m itself between rigid surfaces.
+    pub h_contact_min_m: f64,
     /// Film solve details.
     pub film: FilmSummary,
 }
@@ -312,6 +317,7 @@ impl Conjunction {
             w_asperity: w_a,
             dw_asperity: dw_a,
             h_min_m: h_min,
+            h_contact_min_m: h_min,
             film,
             ..StationLoads::default()
         })
@@ -347,8 +353,10 @@ impl Conjunction {
         let mut w_a = 0.0;
         let mut dw_a = 0.0;
         let mut h_min = f64::INFINITY;
+        let mut h_contact_min = f64::INFINITY;
         for (i, (&h, &wgt)) in self.h_contact.iter().zip(w).enumerate() {
             h_min = h_min.min(h.max(0.0));
+            h_contact_min = h_contact_min.min(h);
             let a = self.asperity.at(h);
             w_a += wgt * a.pressure_pa;
             dw_a += wgt * a.dpressure_dh * dh.map_or(1.0, |d| d[i]);
@@ -359,6 +367,7 @@ impl Conjunction {
             w_asperity: w_a,
             dw_asperity: dw_a,
             h_min_m: h_min,
+            h_contact_min_m: h_contact_min,
             film,
             ..StationLoads::default()
         })

@@ -555,6 +555,7 @@ impl FlexibleRing {
         let ubar = self.mean(&self.work.u);
         let mut sums = StationLoads::default();
         let mut h_min = f64::INFINITY;
+        let mut h_contact_min = f64::INFINITY;
         let mut j_min = 0;
         for j in 0..n {
             self.work.delta[j] = -(self.work.u[j] - ubar);
@@ -577,9 +578,11 @@ impl FlexibleRing {
                 h_min = l.h_min_m;
                 j_min = j;
             }
+            h_contact_min = h_contact_min.min(l.h_contact_min_m);
         }
         frame.h_m_m = h;
         frame.h_min_m = h_min;
+        frame.h_contact_min_m = h_contact_min;
         frame.lambda_min = h_min / self.rc.sigma;
         frame.w_hydro_n = sums.w_hydro;
         frame.w_asperity_n = sums.w_asperity;
