@@ -10,15 +10,15 @@
 //! every preset, and the flexible ring at 6000 rpm near firing TDC) stop
 //! with the film's load-capacity error (docs/model.md §7.4): a ring resting
 //! on a distorted bore's high spots asks more of a film between rigid
-//! surfaces than it can carry. With the elastic deflection of §12.3 on
-//! (`surface.elastic_deflection = true`, or `RINGLAB_CAMPAIGN_ELASTIC=1`
-//! for these tests; one core each, 300 s limit) 12 of the 15 run: all ten
-//! flexible and blow-by cases (5–50 s each) and the rigid rings of cases 1
-//! and 3; the rigid ring of case 0 stops at −15.9°, a station's film having
-//! no finite pressure at any thinner film, and cases 2 and 4 take longer
-//! than 300 s. Of twenty more flexible and blow-by cases (20–29, 35–44)
-//! with EHL all twenty run (5–211 s): docs/model.md §12.3,
-//! "Where it stops today". Run them
+//! surfaces than it can carry; of the next 100, 56 run. With the elastic
+//! deflection of §12.3 on (`surface.elastic_deflection = true`, or
+//! `RINGLAB_CAMPAIGN_ELASTIC=1` for these tests; one core each, 300 s
+//! limit) 84 of those 100 run: every flexible ring (35) and blow-by run
+//! (30), and 19 of the 35 rigid rings; 13 rigid rings stop within 20° of
+//! firing TDC on a high spot whose film has no solution at the clearance
+//! the balance asks for, and 3 take longer than 300 s (docs/validation.md
+//! §3). Ten of the flexible and blow-by cases run with EHL in every `cargo
+//! test` (below). Run the campaign
 //! with `cargo test --release --test robustness_campaign -- --ignored`: the
 //! first 15 cases (each preset with each model once) on three cycles, then
 //! 100 more at the presets' own settings (`RINGLAB_CAMPAIGN_CASES` and
@@ -103,6 +103,20 @@ fn full_campaign_runs_every_case_to_the_end() {
         .unwrap_or(SEED);
     let cases: Vec<Case> = (15..15 + n).map(|i| case(seed, i)).collect();
     let failures = run_cases(&cases, &[]);
+    report(&failures, cases.len());
+}
+
+/// With deflecting surfaces (docs/model.md §12.3) the flexible ring, with
+/// and without the gas network, ran every campaign case tried (the module
+/// doc); cases 20–29 of the seed (each preset with each of the two models,
+/// orders 2/3/4 up to 17.8/11.3/4.5 µm, 2700–8000 rpm) run here on every
+/// `cargo test`: 4–117 s each, 200 s on one core in all. The rigid ring is not among
+/// them: on such bores it stops in some cases (the module doc).
+#[test]
+fn the_flexible_ring_runs_random_distorted_engines_with_deflecting_surfaces() {
+    let cases: Vec<Case> = (20..30).map(|i| case(SEED, i)).collect();
+    assert!(cases.iter().all(|c| c.model.as_str() != "rigid"));
+    let failures = run_cases(&cases, &["surface.elastic_deflection=true"]);
     report(&failures, cases.len());
 }
 
