@@ -414,3 +414,76 @@ pub fn summarize(frames: &[Frame], ctx: &SummaryContext<'_>) -> Summary {
         wall_time_s: f64::NAN,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ctx() -> SummaryContext<'static> {
+        SummaryContext {
+            model: "blowby",
+            speed_rpm: 3000.0,
+            cycle_time_s: 0.04,
+            displaced_volume_m3: 4.5e-4,
+            cycles: 2,
+            periodicity_residual: 0.0,
+            periodic: true,
+            two_cycle_residual: f64::NAN,
+            alternating: false,
+            steps: 4,
+            gas_constant_j_kg_k: 287.0,
+        }
+    }
+
+    /// Four steps of Δt = 0.01 s with each path's flow given: the forward
+    /// and reverse parts are each path's own positive and negative parts,
+    /// summed (docs/model.md §12.4), and forward − reverse is the net.
+    #[test]
+    fn gas_past_the_top_ring_is_split_by_path_and_sign() {
+        let flows = [
+            // (lower flank, end gap, face) in kg/s
+            (2.0, 1.0, 0.5),
+            (-1.0, 3.0, -2.0),
+            (0.0, -4.0, 0.0),
+            (1.0, 0.0, -0.5),
+        ];
+        let frames: Vec<Frame> = flows
+            .iter()
+            .enumerate()
+            .map(|(i, &(fl, gap, face))| {
+                let mut f = Frame::empty(i as f64 * 180.0 - 360.0);
+                f.mdot_kg_s[GasPath::LowerFlank.index()] = fl;
+                f.mdot_kg_s[GasPath::TopRingGap.index()] = gap;
+                f.mdot_kg_s[GasPath::RingFace.index()] = face;
+                f.h_min_m = 1e-7;
+                f.h_contact_min_m = if i == 2 { -2e-8 } else { 1e-7 };
+                f
+            })
+            .collect();
+        let s = summarize(&frames, &ctx());
+        let dt = 0.01;
+        // forward: 2 + 1 + 0.5 + 3 + 1; reverse: 1 + 2 + 4 + 0.5 (kg/s · Δt)
+        assert!((s.top_ring_forward_kg_per_cycle - 7.5 * dt).abs() < 1e-15);
+        assert!((s.top_ring_reverse_kg_per_cycle - 7.5 * dt).abs() < 1e-15);
+        assert!((s.face_forward_kg_per_cycle - 0.5 * dt).abs() < 1e-15);
+        assert!((s.face_reverse_kg_per_cycle - 2.5 * dt).abs() < 1e-15);
+        assert!((s.face_leak_kg_per_cycle + 2.0 * dt).abs() < 1e-15);
+        // L/min at 101 325 Pa, 293.15 K, rpm/2 cycles a minute.
+        let rho = 101_325.0 / (287.0 * 293.15);
+        let l_min = 7.5 * dt / rho * 1e3 * 1500.0;
+        assert!((s.top_ring_forward_l_min - l_min).abs() < 1e-12 * l_min);
+        // One step of four with the mean planes in contact, 0.02 µm deep.
+        assert!((s.min_contact_film_um + 0.02).abs() < 1e-12);
+        assert_eq!(s.fraction_full_contact, 0.25);
+    }
+
+    /// Without the gas network (NaN flows) the gas figures are NaN, not 0.
+    #[test]
+    fn no_gas_network_gives_no_gas_figures() {
+        let frames: Vec<Frame> = (0..4).map(|i| Frame::empty(i as f64)).collect();
+        let s = summarize(&frames, &ctx());
+        assert!(s.top_ring_forward_kg_per_cycle.is_nan());
+        assert!(s.top_ring_reverse_l_min.is_nan());
+        assert!(s.face_forward_kg_per_cycle.is_nan());
+    }
+}
