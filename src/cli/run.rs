@@ -255,14 +255,20 @@ fn print_report(r: &CycleResult, p: &crate::model::Params) {
             sig(s.blowby_l_min, 3),
             100.0 * s.fraction_lower_flank
         );
+        let face = if s.mean_face_open_fraction > 0.0 {
+            format!(
+                "face path {} % of the forward and {} % of the reverse gas, open over {} % of the ring on average",
+                sig(100.0 * share(s.face_forward_kg_per_cycle, s.top_ring_forward_kg_per_cycle), 3),
+                sig(100.0 * share(s.face_reverse_kg_per_cycle, s.top_ring_reverse_kg_per_cycle), 3),
+                sig(100.0 * s.mean_face_open_fraction, 3)
+            )
+        } else {
+            "the ring face sealed all cycle".to_string()
+        };
         println!(
-            "past the top ring: {} L/min into the second land, {} L/min back (reverse blow-by); \
-             face path {} % of the forward and {} % of the reverse gas, open over {} % of the ring on average",
+            "past the top ring: {} L/min into the second land, {} L/min back (reverse blow-by); {face}",
             sig(s.top_ring_forward_l_min, 3),
             sig(s.top_ring_reverse_l_min, 3),
-            sig(100.0 * share(s.face_forward_kg_per_cycle, s.top_ring_forward_kg_per_cycle), 3),
-            sig(100.0 * share(s.face_reverse_kg_per_cycle, s.top_ring_reverse_kg_per_cycle), 3),
-            sig(100.0 * s.mean_face_open_fraction, 3)
         );
     }
     if s.mean_strain_energy_J.is_finite() {
