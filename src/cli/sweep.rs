@@ -58,8 +58,8 @@ pub fn parse_axes(vary: &[String]) -> anyhow::Result<Vec<(String, Vec<String>)>>
         let (k, vals) = v.split_once('=').ok_or_else(|| {
             anyhow::anyhow!("--vary {v}: expected key=v1,v2,... e.g. engine.speed_rpm=3000,4000")
         })?;
-        let vals: Vec<String> = vals
-            .split(',')
+        let vals: Vec<String> = split_values(vals)
+            .into_iter()
             .map(|s| s.trim().to_string())
             .filter(|s| !s.is_empty())
             .collect();
@@ -69,6 +69,37 @@ pub fn parse_axes(vary: &[String]) -> anyhow::Result<Vec<(String, Vec<String>)>>
         axes.push((k.trim().to_string(), vals));
     }
     Ok(axes)
+}
+
+/// Splits `v1,v2,...` at the commas outside brackets, so that a list key
+/// takes list values: `liner.out_of_round_amplitudes_um=[18,12,0],[18,12,20]`
+/// is two values.
+fn split_values(vals: &str) -> Vec<&str> {
+    let mut out = Vec::new();
+    let (mut depth, mut start) = (0i32, 0);
+    for (i, ch) in vals.char_indices() {
+        match ch {
+            '[' => depth += 1,
+            ']' => depth -= 1,
+            ',' if depth == 0 => {
+                out.push(&vals[start..i]);
+                start = i + 1;
+            }
+            _ => {}
+        }
+    }
+    out.push(&vals[start..]);
+    out
+}
+
+/// A CSV field: quoted (RFC 4180) where it holds a comma or a quote, as a
+/// list value does.
+fn csv_field(v: &str) -> String {
+    if v.contains(',') || v.contains('"') {
+        format!("\"{}\"", v.replace('"', "\"\""))
+    } else {
+        v.to_string()
+    }
 }
 
 /// The cartesian product of the axes, first axis slowest: each case's
@@ -102,7 +133,7 @@ pub fn csv_header(keys: &[String]) -> String {
 
 /// One row of sweep.csv: the case's values, then its summary.
 fn csv_row(case: &[(String, String)], s: &Summary) -> String {
-    let vals: Vec<String> = case.iter().map(|(_, v)| v.clone()).collect();
+    let vals: Vec<String> = case.iter().map(|(_, v)| csv_field(v)).collect();
     let mut row = vals.join(",");
     for (_, v) in summary_columns(s) {
         row.push(',');
@@ -296,4 +327,24 @@ pub struct ShardMeta {
     pub vary: Vec<String>,
     /// The `--set` arguments.
     pub set: Vec<String>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn list_values_are_split_outside_brackets_and_quoted_in_the_csv() {
+        let axes = parse_axes(&[
+            "liner.out_of_round_amplitudes_um=[18,12,0], [18,12,20]".to_string(),
+            "engine.speed_rpm=3000,4000".to_string(),
+        ])
+        .expect("axes");
+        assert_eq!(axes[0].1, vec!["[18,12,0]", "[18,12,20]"]);
+        assert_eq!(axes[1].1, vec!["3000", "4000"]);
+        assert_eq!(product(&axes).len(), 4);
+        assert_eq!(csv_field("[18,12,0]"), "\"[18,12,0]\"");
+        assert_eq!(csv_field("4000"), "4000");
+        assert_eq!(csv_field("a\"b,c"), "\"a\"\"b,c\"");
+    }
 }
