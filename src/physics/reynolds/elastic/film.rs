@@ -290,8 +290,7 @@ impl Coupling {
                         if pt.pressure_pa > 0.0 || pt.dpressure_dh != 0.0 {
                             alo = alo.min(j);
                             ahi = j;
-                            if c * self.film.row(j)[j] * pt.dpressure_dh.abs() >= ASPERITY_BLOCK_MIN
-                            {
+                            if self.in_asperity_block(c, j, pt.dpressure_dh) {
                                 self.asp_nodes.push(j);
                                 self.asp_slope.push(pt.dpressure_dh);
                             }
@@ -395,6 +394,14 @@ impl Coupling {
         feasible
     }
 
+    /// Whether node `j`, with asperity slope `dp_dh` (Pa/m) and compliance
+    /// `c` (m/Pa per unit kernel), joins the asperity block of the Newton
+    /// solves: C G_jj |dp_a/dh| ≥ [`ASPERITY_BLOCK_MIN`]. `film_at` and
+    /// `film_jacobian` must pick the same nodes at the same film.
+    fn in_asperity_block(&self, c: f64, j: usize, dp_dh: f64) -> bool {
+        c * self.film.row(j)[j] * dp_dh.abs() >= ASPERITY_BLOCK_MIN
+    }
+
     /// dh/dp (row-major n × n) at the current film: C G Q_p corrected on
     /// the asperity nodes A, (I − C G Q_h)⁻¹ C G Q_p
     /// = C G Q_p + Z Y with Z = C G_{:,A} Q_A and Y = (I − C G_AA Q_A)⁻¹
@@ -419,7 +426,7 @@ impl Coupling {
         };
         for j in 0..n {
             let d = asp.at(self.hc[j]).dpressure_dh;
-            if d != 0.0 && c * self.film.row(j)[j] * d.abs() >= ASPERITY_BLOCK_MIN {
+            if d != 0.0 && self.in_asperity_block(c, j, d) {
                 self.asp_nodes.push(j);
                 self.asp_slope.push(d);
             }
