@@ -26,16 +26,32 @@ pub const EMBEDDED: &[(&str, &str)] = &[
         include_str!("../../../presets/crf450r_fired_3000.toml"),
     ),
     (
+        "crf450r_fired_3000_distorted.toml",
+        include_str!("../../../presets/crf450r_fired_3000_distorted.toml"),
+    ),
+    (
         "crf450r_fired_4000.toml",
         include_str!("../../../presets/crf450r_fired_4000.toml"),
+    ),
+    (
+        "crf450r_fired_4000_distorted.toml",
+        include_str!("../../../presets/crf450r_fired_4000_distorted.toml"),
     ),
     (
         "crf450r_fired_5000.toml",
         include_str!("../../../presets/crf450r_fired_5000.toml"),
     ),
     (
+        "crf450r_fired_5000_distorted.toml",
+        include_str!("../../../presets/crf450r_fired_5000_distorted.toml"),
+    ),
+    (
         "crf450r_fired_6000.toml",
         include_str!("../../../presets/crf450r_fired_6000.toml"),
+    ),
+    (
+        "crf450r_fired_6000_distorted.toml",
+        include_str!("../../../presets/crf450r_fired_6000_distorted.toml"),
     ),
 ];
 
