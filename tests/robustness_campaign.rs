@@ -15,8 +15,9 @@
 //! `RINGLAB_CAMPAIGN_ELASTIC=1` for these tests; one core each, 300 s
 //! limit) 84 of those 100 run: every flexible ring (35) and blow-by run
 //! (30), and 19 of the 35 rigid rings; 13 rigid rings stop within 20° of
-//! firing TDC on a high spot whose film has no solution at the clearance
-//! the balance asks for, and 3 take longer than 300 s (docs/validation.md
+//! firing TDC on a high spot, where the film solver's Newton iteration
+//! cannot reach the film at the clearance the balance asks for (films on
+//! both sides of it solve), and 3 take longer than 300 s (docs/validation.md
 //! §3). Ten of the flexible and blow-by cases run with EHL in every `cargo
 //! test` (below). Run the campaign
 //! with `cargo test --release --test robustness_campaign -- --ignored`: the

@@ -289,24 +289,22 @@ pub fn summarize(frames: &[Frame], ctx: &SummaryContext<'_>) -> Summary {
         |path: GasPath| -> f64 { frames.iter().map(|f| f.mdot_kg_s[path.index()] * dt).sum() };
     let face_kg = path_mass(GasPath::RingFace);
     let into_v3 = path_mass(GasPath::LowerFlank) + path_mass(GasPath::TopRingGap) + face_kg;
-    // The signed parts of a per-step flow, Σ Δt max(±ṁ, 0) (kg).
-    // NaN for the models without the gas network (their flows are NaN).
-    let split = |flow: &dyn Fn(&Frame) -> f64| -> (f64, f64) {
-        frames.iter().fold((f64::NAN, f64::NAN), |(fwd, rev), f| {
-            let m = flow(f);
-            if m.is_finite() {
-                (
-                    fwd.max(0.0) + m.max(0.0) * dt,
-                    rev.max(0.0) + (-m).max(0.0) * dt,
-                )
-            } else {
-                (fwd, rev)
-            }
-        })
+    // The signed parts of a path's flow, Σ Δt max(±ṁ, 0) (kg): NaN for
+    // the models without the gas network (their flows are NaN).
+    let split = |path: GasPath| -> (f64, f64) {
+        let flows = frames.iter().map(|f| f.mdot_kg_s[path.index()]);
+        if !flows.clone().any(f64::is_finite) {
+            return (f64::NAN, f64::NAN);
+        }
+        flows
+            .filter(|m| m.is_finite())
+            .fold((0.0, 0.0), |(fwd, rev), m| {
+                (fwd + m.max(0.0) * dt, rev + (-m).max(0.0) * dt)
+            })
     };
-    let (flank_fwd, flank_rev) = split(&|f: &Frame| f.mdot_kg_s[GasPath::LowerFlank.index()]);
-    let (gap_fwd, gap_rev) = split(&|f: &Frame| f.mdot_kg_s[GasPath::TopRingGap.index()]);
-    let (face_fwd, face_rev) = split(&|f: &Frame| f.mdot_kg_s[GasPath::RingFace.index()]);
+    let (flank_fwd, flank_rev) = split(GasPath::LowerFlank);
+    let (gap_fwd, gap_rev) = split(GasPath::TopRingGap);
+    let (face_fwd, face_rev) = split(GasPath::RingFace);
     let (top_fwd, top_rev) = (
         flank_fwd + gap_fwd + face_fwd,
         flank_rev + gap_rev + face_rev,
