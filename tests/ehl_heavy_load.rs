@@ -206,3 +206,46 @@ fn a_cold_heavily_loaded_film_in_a_short_step_is_found() {
     let h = h_tied.expect("elastic surfaces");
     assert!(h > 0.1e-6 && h < 0.2e-6, "h_min {h}");
 }
+
+/// The largest load of the squeezed rigid film converges under grid
+/// refinement (docs/model.md §4: the face's fluidity is the logarithmic
+/// mean of its nodes'): thinned in 0.5 % steps of the clearance, the
+/// largest load before the pressure has no finite solution at 81, 161 and
+/// 321 nodes lies within 2.5 %, 1 % and 0.5 % of the one at 641 nodes
+/// (measured −1.5 %, −0.4 %, −0.07 %; with the arithmetic mean of the
+/// viscosity +6.1 % at 81 nodes, with the arithmetic mean of the
+/// fluidities +59 %). The 0.5 % steps of the clearance resolve the limit
+/// to about 1 % of the load; the bounds add that to the discretisation
+/// error.
+#[test]
+fn the_rigid_films_largest_load_converges_with_the_grid() {
+    let largest = |n: usize| {
+        let mut s = ReynoldsSolver::clustered(n, B, 0.0);
+        let hs = profile(&s);
+        let (mut c, mut w_max) = (3e-7_f64, 0.0_f64);
+        loop {
+            let h: Vec<f64> = hs.iter().map(|v| v + c).collect();
+            match s.solve(&problem(&h, c)) {
+                Ok(f) => w_max = w_max.max(f.load_n_per_m),
+                Err(e) => {
+                    assert!(e.is_unbounded_pressure(), "{e}");
+                    return w_max;
+                }
+            }
+            c *= 0.995;
+            assert!(c > 1e-8, "the rigid film never failed at {n} nodes");
+        }
+    };
+    let fine = largest(641);
+    for (n, tol) in [(81, 0.025), (161, 0.01), (321, 0.005)] {
+        let w = largest(n);
+        println!(
+            "{n} nodes: largest load {w:.5e} N/m ({:+.2} % of 641 nodes)",
+            100.0 * (w / fine - 1.0)
+        );
+        assert!(
+            (w / fine - 1.0).abs() < tol,
+            "{n} nodes: {w:e} against {fine:e}"
+        );
+    }
+}

@@ -17,8 +17,22 @@
 //! Conservative finite volumes on `n` nodes over x ∈ [−b/2, b/2] (uniform,
 //! or clustered smoothly around the profile apex): the mass flux between
 //! nodes i and i+1 is `q = −k (p_{i+1} − p_i)/Δx_{i+½} + (U/2)(ρh)_{i+½}`
-//! with `k = ρh³/(12η)` and `(ρh)_{i+½}` from the arithmetic means of the
-//! node values (central, second order on smooth grids). Mass balance of the
+//! with `k = ρ̄ h̄³/(12 η_f)` and `(ρh)_{i+½}` from the arithmetic means of the
+//! node values (central, second order on smooth grids). The face's
+//! fluidity 1/η_f is the logarithmic mean of the nodes' fluidities,
+//! L(a, b) = (a − b)/ln(a/b): the exact mean of 1/η over a linear pressure
+//! between the nodes for an exponential piezo-viscosity (the face flux of
+//! the reduced pressure, ∫ η0/η dp). Where the pressure is smooth every
+//! mean agrees to second order. Across an EHL outlet, where η falls by
+//! orders of magnitude from one node to the next, the arithmetic mean of
+//! η (used before) let the solid-like node block the face: a one-node
+//! pressure spike could stand there, and the coupled film's Newton
+//! iteration left its basin on it. The logarithmic mean lets the fluid
+//! side conduct (L ≈ a/ln(a/b) for a ≫ b). Near the rigid film's
+//! piezo-viscous pole it stays accurate: the largest load of the squeezed
+//! rigid film of `tests/ehl_heavy_load.rs` is 1.2615e4 N/m at 81 nodes
+//! against 1.2807e4 at 641 (−1.5 %; the arithmetic mean of η +6.1 %, the
+//! arithmetic mean of 1/η +59 %). Mass balance of the
 //! control volume V_i = (Δx_{i−½} + Δx_{i+½})/2 gives, with the conductances
 //! g = k/Δx, the operator `(Lp)_i = g_{i−½}(p_i − p_{i−1}) + g_{i+½}(p_i − p_{i+1})`
 //! (a symmetric M-matrix) and `Lp = f`,
@@ -502,7 +516,10 @@ impl ReynoldsSolver {
         self.mass_conserving.as_deref_mut()
     }
 
-    /// Forgets the warm start (active set, last pressure and deflection).
+    /// Forgets the warm start (active set, last pressure and deflection)
+    /// and the committed deflection history. (A cold retry of a failed warm
+    /// solve so solves its film quasi-statically; keeping the history there
+    /// was tried and made a held-still contact film fail to converge.)
     pub fn reset(&mut self) {
         self.active.iter_mut().for_each(|a| *a = false);
         self.have_pressure = false;

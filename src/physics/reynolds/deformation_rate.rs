@@ -2,7 +2,10 @@
 //! term (elastic surfaces; docs/model.md §12.3).
 //!
 //! With elastic surfaces the film is h_i = c + h_s,i + d_i, d_i = s δ_i the
-//! (blended) deflection, so the film's local rate of change is
+//! (blended) deflection, plus, past full contact, the lift of the film's
+//! floor (the Reynolds film h_i is the contact film floored at a fraction
+//! of σ, `elastic::floored`): d_i = h_i − h_m,i. The film's local rate of
+//! change is
 //!
 //! ```text
 //! ∂h_i/∂t = ċ + ∂d_i/∂t,   ∂d_i/∂t = a d_i + (b₁ d_i,n + b₂ d_i,n−1)
@@ -30,7 +33,7 @@ use super::ReynoldsSolver;
 /// The committed deflections and the current step's coefficients.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct DeformationRate {
-    /// d of the last committed step and of the one before (m).
+    /// d = h − h_m of the last committed step and of the one before (m).
     d_n: Vec<f64>,
     d_nm1: Vec<f64>,
     /// How many committed steps are kept (0–2).
@@ -181,8 +184,9 @@ impl ReynoldsSolver {
         }
     }
 
-    /// Commits the last solve's deflection as the step's (elastic
-    /// surfaces; none for rigid ones).
+    /// Commits the last solve's film departure h − h_m (the deflection in
+    /// use, plus the film floor's lift past full contact) as the step's
+    /// (elastic surfaces; none for rigid ones).
     pub fn commit_deformation(&mut self) {
         let Some(c) = self.elastic.as_ref() else {
             return;
@@ -191,13 +195,88 @@ impl ReynoldsSolver {
             self.deformation.reset();
             return;
         }
-        self.deformation.commit(c.deflection_in_use());
+        self.deformation.commit(c.departure_in_use());
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// What a step commits is what the rate differentiates: the Reynolds
+    /// film's departure h − h_m from the undeformed film, at every node,
+    /// also past full contact, where the film is held at its floor and the
+    /// departure exceeds the deflection s δ by the floor's lift (with s δ
+    /// committed, such a node read the lift as a film opening at a·lift).
+    /// A ring face pressed 0.1 µm into the liner, sliding slowly: the
+    /// committed history must equal h − h_m to round-off, and differ from
+    /// the contact film's departure h_c − h_m (= s δ) somewhere.
+    #[test]
+    fn the_committed_history_is_the_films_departure_past_full_contact() {
+        use crate::physics::asperity::{AsperityModel, GtFunctions};
+        use crate::physics::face_profile::FaceProfile;
+        use crate::physics::lubricant::Lubricant;
+        use crate::physics::reynolds::FilmProblem;
+        let b = 1.15e-3;
+        let e = AsperityModel::composite_modulus(203e9, 0.3, 203e9, 0.3);
+        let asperity = AsperityModel {
+            sigma_m: 0.6e-6,
+            xi_kappa_sigma: 0.004,
+            sigma_over_kappa: 0.0854,
+            composite_modulus_pa: e,
+            functions: GtFunctions::Polynomial,
+        };
+        let mut s = ReynoldsSolver::clustered(81, b, 0.0);
+        let hs = FaceProfile::Parabolic {
+            crown_m: 8e-6,
+            offset_m: 0.0,
+            face_width_m: b,
+        }
+        .sample(s.nodes_m());
+        let apex = (0..81).fold(0, |k, i| if hs[i] < hs[k] { i } else { k });
+        s.set_elastic(Some(e), apex, Some(asperity.prepared()));
+        let h_m: Vec<f64> = hs.iter().map(|v| v - 0.1e-6).collect();
+        let prob = FilmProblem {
+            h_m: &h_m,
+            squeeze_m_s: 0.0,
+            dsqueeze_dshift_1_s: 0.0,
+            sliding_m_s: 0.02,
+            p_top_pa: 5e6,
+            p_bot_pa: 101_325.0,
+            p_cav_pa: 0.0,
+            rheology: Lubricant {
+                viscosity_pa_s: 0.010,
+                density_kg_m3: 806.0,
+                reference_temp_k: 383.15,
+                pressure_viscosity_1_pa: 2e-8,
+                temperature_viscosity_1_k: 0.04,
+                thermal_expansion_1_k: 6.4e-4,
+            }
+            .at_temperature(383.15),
+            piezo: true,
+            rheology_iterations: 0,
+        };
+        s.set_time_step(1e-5);
+        s.solve(&prob).expect("film");
+        s.commit_deformation();
+        let h = s.deformed_film_m().expect("elastic").to_vec();
+        let hc = s.contact_film_m().expect("elastic").to_vec();
+        assert!(hc.iter().any(|&v| v < 0.0), "the mean planes must meet");
+        let d = &s.committed_deformation().d_n;
+        let mut lifted = 0;
+        for i in 0..81 {
+            let want = h[i] - h_m[i];
+            assert!(
+                (d[i] - want).abs() <= 1e-15,
+                "node {i}: {} against {want}",
+                d[i]
+            );
+            if (want - (hc[i] - h_m[i])).abs() > 1e-9 {
+                lifted += 1;
+            }
+        }
+        assert!(lifted > 0, "no node past full contact");
+    }
 
     /// The backward differences are exact for a deflection linear in time
     /// (BDF1) and quadratic in time (BDF2, variable steps), and give no rate

@@ -248,9 +248,15 @@ impl ReynoldsSolver {
         for i in 0..self.n - 1 {
             let hm = 0.5 * (h[i] + h[i + 1]);
             let rho = 0.5 * (self.rho[i] + self.rho[i + 1]);
-            let eta = 0.5 * (self.eta[i] + self.eta[i + 1]);
+            // The face's fluidity is the logarithmic mean of its nodes'
+            // (exact for an exponential piezo-viscosity along a linear
+            // pressure; see the module doc of `reynolds`):
+            // 1/η_f = sinhc(y)/√(η_i η_{i+1}), y = ½ ln(η_{i+1}/η_i).
+            let (eta_l, eta_r) = (self.eta[i], self.eta[i + 1]);
+            let (sh, g) = log_mean_factors(0.5 * (eta_r / eta_l).ln());
+            let inv_eta = sh / (eta_l * eta_r).sqrt();
             // Conductance of the interval: k / (x_{i+1} − x_i).
-            let (half_inv_rho, inv_eta) = (0.5 / rho, 1.0 / eta);
+            let half_inv_rho = 0.5 / rho;
             let k = rho * hm * hm * hm * (1.0 / 12.0) * inv_eta * self.inv_dxh[i];
             self.k_half[i] = k;
             self.rhoh_half[i] = rho * hm;
@@ -262,10 +268,14 @@ impl ReynoldsSolver {
                 (1.0 - w) * rho * hm + w * self.rho[up] * h[up]
             };
             if newton {
-                let half_inv_eta = 0.5 * inv_eta;
-                self.k_left[i] = k * (self.drho[i] * half_inv_rho - self.deta[i] * half_inv_eta);
-                self.k_right[i] =
-                    k * (self.drho[i + 1] * half_inv_rho - self.deta[i + 1] * half_inv_eta);
+                // d ln(1/η_f)/d ln η_i = −½ (1 + g), d/d ln η_{i+1} = −½ (1 − g),
+                // g = coth y − 1/y (→ 1 as η_{i+1}/η_i → ∞: the fluid node's
+                // fluidity carries the face).
+                self.k_left[i] =
+                    k * (self.drho[i] * half_inv_rho - 0.5 * (1.0 + g) * self.deta[i] / eta_l);
+                self.k_right[i] = k
+                    * (self.drho[i + 1] * half_inv_rho
+                        - 0.5 * (1.0 - g) * self.deta[i + 1] / eta_r);
             }
         }
         // ∂(ρh)_f/∂p at the face's left and right node (face f between
@@ -486,5 +496,71 @@ impl ReynoldsSolver {
             }
         }
         self.film_fraction = frac;
+    }
+}
+
+/// sinh(y)/y and coth(y) − 1/y, by their series where |y| is small (the
+/// first omitted terms, y⁸/9! and y⁷/4725, are below 3e−14 and 3e−11 for
+/// |y| < 0.1): the factors of the logarithmic mean of two fluidities
+/// L(a, b) = √(ab) sinh(y)/y, y = ½ ln(a/b), and of its slope.
+#[inline]
+pub(super) fn log_mean_factors(y: f64) -> (f64, f64) {
+    let y2 = y * y;
+    if y2 < 1e-2 {
+        (
+            1.0 + y2 * (1.0 / 6.0 + y2 * (1.0 / 120.0 + y2 / 5040.0)),
+            y * (1.0 / 3.0 - y2 * (1.0 / 45.0 - y2 * (2.0 / 945.0))),
+        )
+    } else {
+        // (Adjacent viscosities of f64 differ by less than e^710: |y| ≤
+        // 355; clamped where sinh would overflow.)
+        let y = y.clamp(-300.0, 300.0);
+        let e = y.exp();
+        let (sinh, cosh) = (0.5 * (e - 1.0 / e), 0.5 * (e + 1.0 / e));
+        (sinh / y, cosh / sinh - 1.0 / y)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::log_mean_factors;
+
+    /// The logarithmic mean (a − b)/(ln a − ln b) and its slope in ln a
+    /// from the factors, on both sides of the series' switch (|y| = 0.1)
+    /// and far out, against the direct formula (relative 1e−12; it loses
+    /// about 1e−16/|ln(a/b)| to cancellation, 1e−13 for the closest pair)
+    /// and central differences of ln L in ln a (step 1e−6: truncation
+    /// ~1e−12, round-off ~1e−10; tolerance 1e−7).
+    #[test]
+    fn log_mean_factors_give_the_logarithmic_mean() {
+        for &(a, b) in &[
+            (1.0_f64, 1.001_f64),
+            (1.0, 1.15),
+            (1.0, 1.25),
+            (2.0, 0.3),
+            (1e-3, 1e7),
+            (5.0, 5e-40),
+        ] {
+            let y = 0.5 * (a / b).ln();
+            let (sh, g) = log_mean_factors(y);
+            let l = (a * b).sqrt() * sh;
+            let direct = if a == b { a } else { (a - b) / (a / b).ln() };
+            assert!(
+                (l / direct - 1.0).abs() < 1e-12,
+                "L({a}, {b}) = {l} against {direct}"
+            );
+            // d ln L / d ln a = ½ (1 + g), by central differences in ln a.
+            let e = 1e-6;
+            let lm = |x: f64| {
+                let (aa, y) = (x.exp(), 0.5 * (x - b.ln()));
+                ((aa * b).sqrt() * log_mean_factors(y).0).ln()
+            };
+            let fd = (lm(a.ln() + e) - lm(a.ln() - e)) / (2.0 * e);
+            assert!(
+                (fd - 0.5 * (1.0 + g)).abs() < 1e-7,
+                "slope {} against {fd}",
+                0.5 * (1.0 + g)
+            );
+        }
     }
 }

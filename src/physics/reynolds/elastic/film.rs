@@ -88,11 +88,21 @@ impl Coupling {
         }
     }
 
-    /// The deflection in use at each node, s δ_i (m; 0 where the film is
-    /// rigid).
-    pub(in crate::physics::reynolds) fn deflection_in_use(&self) -> impl Iterator<Item = f64> + '_ {
+    /// The Reynolds film's departure from the undeformed film at each
+    /// node, h_i − h_m,i = s δ_i + (h_i − h_c,i) (m; 0 where the film is
+    /// rigid): the deflection in use plus the floor's lift where the mean
+    /// planes have met (`floored`). It is what the deflection's rate
+    /// differentiates (`deformation_rate_at` takes a (h − h_m)), so it is
+    /// what a step commits: with s δ alone committed, a node past full
+    /// contact saw the lift as a film opening at a (h − h_c) per second
+    /// (0.08 m/s for a 0.5 µm lift in a 10 µs sub-step) and lost its
+    /// squeeze pressure.
+    pub(in crate::physics::reynolds) fn departure_in_use(&self) -> impl Iterator<Item = f64> + '_ {
         let s = if self.skipped { 0.0 } else { self.blend };
-        self.delta.iter().map(move |&v| s * v)
+        self.delta
+            .iter()
+            .zip(self.h.iter().zip(&self.hc))
+            .map(move |(&v, (&h, &hc))| s * v + (h - hc))
     }
 
     /// Whether the last refresh left the film rigid.
