@@ -7,8 +7,8 @@
 //! where the mean planes approach (§5, §12.3), both rings run a periodic
 //! cycle. The flexible ring deflects by micrometres to follow the bore and
 //! keeps a thicker smallest film than the rigid ring, whose high spots
-//! carry several times its peak pressure (measured: 0.0387 against
-//! 0.0357 µm, 106 against 363 MPa, largest deflection 33 µm).
+//! carry several times its peak pressure (measured: 0.0386 against
+//! 0.0349 µm, 106 against 364 MPa, largest deflection 33 µm).
 
 use ringlab::model::{solve, CycleResult};
 use ringlab::preset::{load_preset, to_params};
