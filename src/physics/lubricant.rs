@@ -112,19 +112,28 @@ impl RheologyAt {
     /// zero below pa, where both relations are clamped.
     #[inline]
     pub fn with_slopes(&self, p_pa: f64) -> (f64, f64, f64, f64) {
+        let (eta, deta, rho, drho, _) = self.with_slopes_and_log(p_pa);
+        (eta, deta, rho, drho)
+    }
+
+    /// [`RheologyAt::with_slopes`] and ln(η/η0) (−), which the viscosity's
+    /// exponent gives for free.
+    #[inline]
+    pub fn with_slopes_and_log(&self, p_pa: f64) -> (f64, f64, f64, f64, f64) {
         let dp = p_pa - P_REF_PA;
         if dp <= 0.0 {
-            let eta = self.eta0 * (self.ln_ratio * (self.temp_factor - 1.0)).exp();
-            return (eta, 0.0, self.rho_t, 0.0);
+            let e = self.ln_ratio * (self.temp_factor - 1.0);
+            return (self.eta0 * e.exp(), 0.0, self.rho_t, 0.0, e);
         }
         let base = 1.0 + dp / CP_PA;
         let pf = pressure_factor(dp / CP_PA, self.z);
-        let eta = self.eta0 * (self.ln_ratio * (self.temp_factor * pf - 1.0)).exp();
+        let e = self.ln_ratio * (self.temp_factor * pf - 1.0);
+        let eta = self.eta0 * e.exp();
         let deta = eta * self.ln_ratio * self.temp_factor * self.z * pf / (CP_PA * base);
         let den = 1.0 + 1.7e-9 * dp;
         let rho = self.rho_t * (1.0 + 0.6e-9 * dp / den);
         let drho = self.rho_t * 0.6e-9 / (den * den);
-        (eta, deta, rho, drho)
+        (eta, deta, rho, drho, e)
     }
 
     /// Viscosity at the ambient pressure and this temperature (Pa·s).

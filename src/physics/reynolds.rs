@@ -207,6 +207,9 @@ pub struct ReynoldsSolver {
     p: Vec<f64>,
     p_old: Vec<f64>,
     eta: Vec<f64>,
+    /// ln(η/η0) at the nodes (the viscosity's exponent; the faces'
+    /// logarithmic mean of the fluidities takes its differences).
+    ln_eta: Vec<f64>,
     deta: Vec<f64>,
     rho: Vec<f64>,
     drho: Vec<f64>,
@@ -340,6 +343,7 @@ impl ReynoldsSolver {
             p: vec![0.0; n],
             p_old: vec![0.0; n],
             eta: vec![0.0; n],
+            ln_eta: vec![0.0; n],
             deta: vec![0.0; n],
             rho: vec![0.0; n],
             drho: vec![0.0; n],

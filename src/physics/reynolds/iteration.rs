@@ -181,14 +181,16 @@ impl ReynoldsSolver {
             // evaluation serves every such node (cavitated zones included).
             let ambient = prob
                 .rheology
-                .with_slopes(crate::physics::lubricant::P_REF_PA);
+                .with_slopes_and_log(crate::physics::lubricant::P_REF_PA);
             for i in 0..self.n {
-                let (eta, deta, rho, drho) = if self.p[i] <= crate::physics::lubricant::P_REF_PA {
-                    ambient
-                } else {
-                    prob.rheology.with_slopes(self.p[i])
-                };
+                let (eta, deta, rho, drho, ln_eta) =
+                    if self.p[i] <= crate::physics::lubricant::P_REF_PA {
+                        ambient
+                    } else {
+                        prob.rheology.with_slopes_and_log(self.p[i])
+                    };
                 self.eta[i] = eta;
+                self.ln_eta[i] = ln_eta;
                 self.deta[i] = deta;
                 self.rho[i] = rho;
                 self.drho[i] = drho;
@@ -197,6 +199,7 @@ impl ReynoldsSolver {
             let eta = prob.rheology.ambient_viscosity_pa_s();
             let rho = prob.rheology.density_kg_m3(0.0);
             self.eta.iter_mut().for_each(|v| *v = eta);
+            self.ln_eta.iter_mut().for_each(|v| *v = 0.0);
             self.rho.iter_mut().for_each(|v| *v = rho);
             self.deta.iter_mut().for_each(|v| *v = 0.0);
             self.drho.iter_mut().for_each(|v| *v = 0.0);
@@ -253,7 +256,12 @@ impl ReynoldsSolver {
             // pressure; see the module doc of `reynolds`):
             // 1/η_f = sinhc(y)/√(η_i η_{i+1}), y = ½ ln(η_{i+1}/η_i).
             let (eta_l, eta_r) = (self.eta[i], self.eta[i + 1]);
-            let (sh, g) = log_mean_factors(0.5 * (eta_r / eta_l).ln());
+            let dl = self.ln_eta[i + 1] - self.ln_eta[i];
+            let (sh, g) = if dl == 0.0 {
+                (1.0, 0.0)
+            } else {
+                log_mean_factors(0.5 * dl)
+            };
             let inv_eta = sh / (eta_l * eta_r).sqrt();
             // Conductance of the interval: k / (x_{i+1} − x_i).
             let half_inv_rho = 0.5 / rho;
