@@ -27,7 +27,7 @@
 //!   and the seed (the bound on collapses then scales with the count).
 
 use rayon::prelude::*;
-use ringlab::model::{solve, CycleStepper};
+use ringlab::model::{solve, CycleStepper, SolveError};
 use ringlab::validation::robustness::{case, Case};
 use std::path::Path;
 
@@ -43,11 +43,25 @@ struct Failure {
     /// asperities: the load capacity with a share of the load unbalanced
     /// (the clearance bracket shrunk onto the station's load jump), or the
     /// ring–film coupling not converging on that jump (cases 15 and 88 stop
-    /// so in this test's process, with the load capacity under `ringlab
-    /// run`: the same engines, within a few degrees).
+    /// so; a build differing only by round-off in ln η, on which the
+    /// campaign was first measured, reported the load capacity for them:
+    /// the same engines, within a few degrees).
     collapse: bool,
     /// The error and the command line that reruns the case.
     line: String,
+}
+
+/// Whether a solver error is the stop where a high spot's film collapses
+/// (see [`Failure::collapse`]): the load capacity with a share of the load
+/// left unbalanced, or the ring–film coupling not converging.
+fn is_collapse(e: &SolveError) -> bool {
+    matches!(
+        e,
+        SolveError::LoadCapacity {
+            unbalanced: Some(_),
+            ..
+        } | SolveError::Coupling { .. }
+    )
 }
 
 /// Runs the cases; returns the failures.
@@ -62,10 +76,12 @@ fn run_cases(cases: &[Case], extra: &[&str]) -> Vec<Failure> {
                 c.overrides.push("surface.elastic_deflection=true".into());
             }
             let started = std::time::Instant::now();
+            // A preset error is never the collapse; the solver's error is
+            // classified by its variant.
             let outcome = c
                 .params(presets_dir())
-                .map_err(|e| e.to_string())
-                .and_then(|p| solve(p).map_err(|e| e.to_string()));
+                .map_err(|e| (e.to_string(), false))
+                .and_then(|p| solve(p).map_err(|e| (e.to_string(), is_collapse(&e))));
             let secs = started.elapsed().as_secs_f64();
             match outcome {
                 Ok(r) => {
@@ -82,10 +98,8 @@ fn run_cases(cases: &[Case], extra: &[&str]) -> Vec<Failure> {
                     );
                     None
                 }
-                Err(e) => Some(Failure {
-                    collapse: (e.contains("the film cannot carry the ring's load")
-                        && e.contains("of the load is left unbalanced"))
-                        || e.contains("film–ring coupling did not converge"),
+                Err((e, collapse)) => Some(Failure {
+                    collapse,
                     line: format!("case {}: {e}\n    {}", c.index, c.command_line()),
                 }),
             }

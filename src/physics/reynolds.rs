@@ -207,8 +207,9 @@ pub struct ReynoldsSolver {
     p: Vec<f64>,
     p_old: Vec<f64>,
     eta: Vec<f64>,
-    /// ln(η/η0) at the nodes (the viscosity's exponent; the faces'
-    /// logarithmic mean of the fluidities takes its differences).
+    /// ln(η/η0) at the nodes, up to a constant common to all (the
+    /// viscosity's exponent; 0 where the film is isoviscous): the faces'
+    /// logarithmic mean of the fluidities takes only its differences.
     ln_eta: Vec<f64>,
     deta: Vec<f64>,
     rho: Vec<f64>,
