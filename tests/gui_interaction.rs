@@ -175,7 +175,9 @@ fn run_play_keep_and_export() {
     assert_eq!(read("cycle.csv").lines().count(), 181);
     assert!(read("summary.json").contains("\"mean_power_friction_W\""));
     assert!(read("fields_at_0deg.csv").starts_with("crank_deg,theta_deg,x_mm,h_um,p_MPa,cavitated"));
-    assert_eq!(read("fields_at_0deg.csv").lines().count(), 1 + 41);
+    // The default preset's flexible ring: 41 face nodes at each of its 37
+    // stations (36 intervals, both ends of the gap).
+    assert_eq!(read("fields_at_0deg.csv").lines().count(), 1 + 41 * 37);
     assert!(read("compare.csv").contains("coarse 2000 rpm"));
     let png = std::fs::read(dir.path().join("film.png")).unwrap_or_default();
     assert!(png.starts_with(b"\x89PNG"), "film.png is a PNG");

@@ -85,3 +85,31 @@ fn main_views() {
 fn window_of(app: ExplorerApp) -> Harness<'static, ExplorerApp> {
     gui_common::window(app)
 }
+
+/// The README's screenshots (`assets/screenshot.png`, the cycle plots, and
+/// `assets/screenshot_ring_film.png`, the Ring & film tab): the whole
+/// window on the default preset at its own resolution (1° steps, 81 face
+/// nodes), solved to the end (about 10 s). A generator rather than a check:
+/// `UPDATE_SNAPSHOTS=1 WGPU_BACKEND=gl cargo test --release --test
+/// gui_snapshots -- --ignored readme_screenshot` rewrites it.
+#[test]
+#[ignore = "regenerates the README screenshot (UPDATE_SNAPSHOTS=1)"]
+fn readme_screenshot() {
+    use ringlab::model::CycleStepper;
+    let mut app = ExplorerApp::default();
+    let params = app.editor.params().cloned().expect("valid default preset");
+    let mut st = CycleStepper::new(params.clone()).expect("stepper");
+    st.set_field_capture(ringlab::model::FieldCapture::All);
+    let result = st
+        .run_to_end(&std::sync::atomic::AtomicBool::new(false), |_| {})
+        .expect("the default preset runs");
+    app.set_result(params, result);
+    app.timeline.angle_deg = 8.0;
+    let mut h = window_of(app);
+    h.run_steps(3);
+    let opts = egui_kittest::SnapshotOptions::new().output_path("assets");
+    h.snapshot_options("screenshot", &opts);
+    h.state_mut().tab = ringlab::app::Tab::RingFilm;
+    h.run_steps(3);
+    h.snapshot_options("screenshot_ring_film", &opts);
+}

@@ -8,18 +8,18 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 /// The default preset's name.
-pub const DEFAULT_PRESET: &str = "crf450r_motored.toml";
+pub const DEFAULT_PRESET: &str = "crf450r_motored_distorted.toml";
 
 /// Presets compiled into the binary (all of `presets/`; the web build has
 /// no other): (file name, text), the default first.
 pub const EMBEDDED: &[(&str, &str)] = &[
     (
-        "crf450r_motored.toml",
-        include_str!("../../../presets/crf450r_motored.toml"),
-    ),
-    (
         "crf450r_motored_distorted.toml",
         include_str!("../../../presets/crf450r_motored_distorted.toml"),
+    ),
+    (
+        "crf450r_motored.toml",
+        include_str!("../../../presets/crf450r_motored.toml"),
     ),
     (
         "crf450r_fired_3000.toml",
