@@ -74,14 +74,14 @@ pub fn field_map_ui(
         rect.min + Vec2::new(44.0, 20.0),
         rect.max - Vec2::new(legend_w, 30.0),
     );
-    painter.text(
-        rect.left_top() + Vec2::new(6.0, 3.0),
-        Align2::LEFT_TOP,
-        format!("{} ({})", kind.title(), kind.unit()),
-        FontId::proportional(12.0),
-        text,
-    );
     if nx == 0 || field.h_m.len() < nx * ns || plot.width() < 10.0 || plot.height() < 10.0 {
+        painter.text(
+            rect.left_top() + Vec2::new(6.0, 3.0),
+            Align2::LEFT_TOP,
+            format!("{} ({})", kind.title(), kind.unit()),
+            FontId::proportional(12.0),
+            text,
+        );
         painter.text(
             rect.center(),
             Align2::CENTER_CENTER,
@@ -111,6 +111,18 @@ pub fn field_map_ui(
     if hi - lo < 1e-12 {
         hi = lo + 1e-6;
     }
+    let scale = ColourScale::new(kind, lo, hi);
+    painter.text(
+        rect.left_top() + Vec2::new(6.0, 3.0),
+        Align2::LEFT_TOP,
+        if scale.log {
+            format!("{} ({}, log scale)", kind.title(), kind.unit())
+        } else {
+            format!("{} ({})", kind.title(), kind.unit())
+        },
+        FontId::proportional(12.0),
+        text,
+    );
     let xe = cell_edges(&nodes_x_m.iter().map(|x| x * 1e3).collect::<Vec<_>>());
     let (x0, x1) = (xe[0], xe[nx]);
     let sx = |x: f64| plot.left() + ((x - x0) / (x1 - x0)) as f32 * plot.width();
@@ -131,7 +143,7 @@ pub fn field_map_ui(
             let col = if cav && kind == FieldKind::Pressure {
                 grey
             } else {
-                viridis((v - lo) / (hi - lo))
+                viridis(scale.fraction(v))
             };
             painter.rect_filled(cell, 0.0, col);
             // A partly filled cell darkens with the oil it lacks (film
@@ -249,8 +261,8 @@ pub fn field_map_ui(
         painter.rect_filled(r, 0.0, viridis((t0 + t1) as f64 * 0.5));
     }
     painter.rect_stroke(lg, 0.0, Stroke::new(1.0, text), egui::StrokeKind::Outside);
-    for t in crate::figures::cycle_spec::nice_ticks(lo, hi, 4) {
-        let py = lg.bottom() - ((t - lo) / (hi - lo)) as f32 * lg.height();
+    for t in scale.ticks() {
+        let py = lg.bottom() - scale.fraction(t) as f32 * lg.height();
         painter.text(
             Pos2::new(lg.right() + 3.0, py),
             Align2::LEFT_CENTER,
@@ -281,6 +293,61 @@ pub fn field_map_ui(
             small,
             grey,
         );
+    }
+}
+
+/// The colour scale of a map: linear, or logarithmic for a film that
+/// spans more than a decade (a ring's film is µm thick at the face's edges
+/// and a tenth of that where the ring meets the bore: on a linear scale the
+/// whole contact, and how it varies around the ring, is one colour).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct ColourScale {
+    lo: f64,
+    hi: f64,
+    log: bool,
+}
+
+impl ColourScale {
+    /// Films from `lo` to `hi` (> 10 × `lo` > 0) on a log scale, anything
+    /// else linear.
+    fn new(kind: FieldKind, lo: f64, hi: f64) -> Self {
+        let log = kind == FieldKind::Film && lo > 0.0 && hi > 10.0 * lo;
+        Self { lo, hi, log }
+    }
+
+    /// Where `v` lies on the scale, 0 at `lo` and 1 at `hi`.
+    fn fraction(&self, v: f64) -> f64 {
+        if self.log {
+            (v.max(self.lo) / self.lo).ln() / (self.hi / self.lo).ln()
+        } else {
+            (v - self.lo) / (self.hi - self.lo)
+        }
+    }
+
+    /// The legend's ticks: 1, 2, 5 × 10ᵏ inside the range on a log scale
+    /// (only the decades where those are more than six).
+    fn ticks(&self) -> Vec<f64> {
+        if !self.log {
+            return crate::figures::cycle_spec::nice_ticks(self.lo, self.hi, 4);
+        }
+        let inside = |t: f64| t >= self.lo * (1.0 - 1e-9) && t <= self.hi * (1.0 + 1e-9);
+        let (k0, k1) = (
+            self.lo.log10().floor() as i32,
+            self.hi.log10().ceil() as i32,
+        );
+        let mut all = Vec::new();
+        for k in k0..=k1 {
+            for m in [1.0, 2.0, 5.0] {
+                let t = m * 10f64.powi(k);
+                if inside(t) {
+                    all.push(t);
+                }
+            }
+        }
+        if all.len() > 6 {
+            all.retain(|t| (t.log10() - t.log10().round()).abs() < 1e-9);
+        }
+        all
     }
 }
 
@@ -333,4 +400,31 @@ pub fn profile_ui(ui: &mut egui::Ui, field: &FieldFrame, nodes_x_m: &[f64], j: u
                 );
             });
     });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{ColourScale, FieldKind};
+
+    /// A film from 0.1 to 8 µm is drawn on a log scale: 0.1 at the bottom,
+    /// 8 at the top, 0.1·√80 in the middle; ticks 0.1, 0.2, 0.5, 1, 2, 5.
+    /// A thin range, and every pressure, stay linear.
+    #[test]
+    fn a_film_over_decades_is_coloured_on_a_log_scale() {
+        let s = ColourScale::new(FieldKind::Film, 0.1, 8.0);
+        assert!(s.log);
+        assert!(s.fraction(0.1).abs() < 1e-12 && (s.fraction(8.0) - 1.0).abs() < 1e-12);
+        assert!((s.fraction(0.1 * 80f64.sqrt()) - 0.5).abs() < 1e-12);
+        assert!(s.fraction(0.0) == 0.0, "a zero film sits at the bottom");
+        let t = s.ticks();
+        let want = [0.1, 0.2, 0.5, 1.0, 2.0, 5.0];
+        assert_eq!(t.len(), want.len(), "{t:?}");
+        assert!(t.iter().zip(want).all(|(a, b)| (a - b).abs() < 1e-12));
+        assert!(!ColourScale::new(FieldKind::Film, 2.0, 8.0).log);
+        assert!(!ColourScale::new(FieldKind::Film, 0.0, 8.0).log);
+        assert!(!ColourScale::new(FieldKind::Pressure, 0.1, 80.0).log);
+        // Many decades: the decades only.
+        let wide = ColourScale::new(FieldKind::Film, 0.001, 10.0).ticks();
+        assert_eq!(wide.len(), 5, "{wide:?}");
+    }
 }
