@@ -697,13 +697,107 @@ impl FlexibleRing {
             crank_deg: ctx.crank_deg,
             reason: match last_film_failure {
                 Some(e) => format!(
-                    "after {iterations} iterations: a station's film pressure had no finite solution ({e})"
+                    "after {iterations} iterations: a station's film pressure had no finite solution ({e}){}",
+                    self.thinnest_film_note()
                 ),
                 None => format!(
-                    "after {iterations} iterations: balance residual {:.2e} of the load, load change {:.2e}, deflection change {:.2e}",
-                    last_residuals.0, last_residuals.1, last_residuals.2
+                    "after {iterations} iterations: balance residual {:.2e} of the load, load change {:.2e}, deflection change {:.2e}{}",
+                    last_residuals.0,
+                    last_residuals.1,
+                    last_residuals.2,
+                    self.thinnest_film_note()
                 ),
             },
         }
+    }
+
+    /// Where the last iterate's films were thinnest, for a failed
+    /// coupling's message: "; the thinnest film, at θ = 212° from the gap,
+    /// is 0.0016 µm (λ = 0.004), the asperities carrying 10 % of its
+    /// load", or, where the contact film (the mean planes' separation) is
+    /// negative, that the surfaces are in full contact there and by how
+    /// much their mean planes overlap. Empty where no station has a solved
+    /// film (a positive Reynolds film h_min).
+    pub(super) fn thinnest_film_note(&self) -> String {
+        let Some((j, l)) = self
+            .work
+            .loads
+            .iter()
+            .enumerate()
+            .filter(|(_, l)| l.h_min_m > 0.0 && l.h_contact_min_m.is_finite())
+            .min_by(|a, b| a.1.h_contact_min_m.total_cmp(&b.1.h_contact_min_m))
+        else {
+            return String::new();
+        };
+        let total = l.w_hydro + l.w_asperity;
+        let share = if total > 0.0 {
+            format!(
+                ", the asperities carrying {:.0} % of its load",
+                100.0 * l.w_asperity / total
+            )
+        } else {
+            String::new()
+        };
+        let theta = self.theta.get(j).map_or(f64::NAN, |t| t.to_degrees());
+        let (hc, lambda) = (l.h_contact_min_m, l.h_contact_min_m / self.rc.sigma);
+        if hc < 0.0 {
+            format!(
+                "; at θ = {theta:.0}° from the gap the surfaces are in full contact (their mean planes {:.4} µm past each other, λ = {lambda:.3}){share}",
+                -hc * 1e6
+            )
+        } else {
+            format!(
+                "; the thinnest film, at θ = {theta:.0}° from the gap, is {:.4} µm (λ = {lambda:.3}){share}",
+                hc * 1e6
+            )
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::conjunction::StationLoads;
+
+    fn ring() -> FlexibleRing {
+        let text = include_str!("../../../presets/crf450r_motored.toml");
+        let lp = crate::preset::parse_preset("crf450r_motored.toml", text, "presets".into(), &[])
+            .expect("preset parses");
+        let p = crate::preset::to_params(&lp).expect("preset is valid");
+        FlexibleRing::new(&p, false).expect("ring")
+    }
+
+    /// A failed coupling's message names the station with the thinnest
+    /// contact film, its λ = h_c/σ (σ = 0.4 µm in the preset) and the
+    /// asperities' share of its load; past full contact it says so.
+    #[test]
+    fn the_failure_note_names_the_thinnest_film_and_its_asperity_share() {
+        let mut r = ring();
+        assert_eq!(r.thinnest_film_note(), "", "no films yet: no note");
+        let n = r.theta.len();
+        let film = |hc: f64, wh: f64, wa: f64| StationLoads {
+            h_min_m: hc.max(2e-8),
+            h_contact_min_m: hc,
+            w_hydro: wh,
+            w_asperity: wa,
+            ..StationLoads::default()
+        };
+        r.work.loads = (0..n).map(|_| film(1e-6, 1e3, 0.0)).collect();
+        let j = n / 4;
+        r.work.loads[j] = film(2e-8, 3e3, 1e3);
+        let note = r.thinnest_film_note();
+        let theta = r.theta[j].to_degrees();
+        assert_eq!(
+            note,
+            format!(
+                "; the thinnest film, at θ = {theta:.0}° from the gap, is 0.0200 µm (λ = 0.050), the asperities carrying 25 % of its load"
+            )
+        );
+        r.work.loads[j] = film(-3.2e-7, 1e3, 3e3);
+        let note = r.thinnest_film_note();
+        assert!(
+            note.contains("full contact (their mean planes 0.3200 µm past each other, λ = -0.800), the asperities carrying 75 %"),
+            "{note}"
+        );
     }
 }
