@@ -717,14 +717,17 @@ impl FlexibleRing {
     /// load", or, where the contact film (the mean planes' separation) is
     /// negative, that the surfaces are in full contact there and by how
     /// much their mean planes overlap. Empty where no station has a solved
-    /// film (a positive Reynolds film h_min).
+    /// film (h_min = max(h_c, 0) positive, or a contact film h_c below 0;
+    /// an unsolved station's loads are all zero).
     pub(super) fn thinnest_film_note(&self) -> String {
         let Some((j, l)) = self
             .work
             .loads
             .iter()
             .enumerate()
-            .filter(|(_, l)| l.h_min_m > 0.0 && l.h_contact_min_m.is_finite())
+            .filter(|(_, l)| {
+                l.h_contact_min_m.is_finite() && (l.h_min_m > 0.0 || l.h_contact_min_m < 0.0)
+            })
             .min_by(|a, b| a.1.h_contact_min_m.total_cmp(&b.1.h_contact_min_m))
         else {
             return String::new();
@@ -776,7 +779,7 @@ mod tests {
         assert_eq!(r.thinnest_film_note(), "", "no films yet: no note");
         let n = r.theta.len();
         let film = |hc: f64, wh: f64, wa: f64| StationLoads {
-            h_min_m: hc.max(2e-8),
+            h_min_m: hc.max(0.0),
             h_contact_min_m: hc,
             w_hydro: wh,
             w_asperity: wa,
