@@ -25,8 +25,9 @@ pub enum SolveError {
     /// reversal, can find no balance. The message offers only the remedies
     /// the run does not already use (`situation`).
     #[error(
-        "the film cannot carry the ring's load at crank angle {crank_deg:.2}°: at θ = {theta_deg:.0}° from the gap ({}) the film is {film_um:.3} µm thin and {}; {}",
+        "the film cannot carry the ring's load at crank angle {crank_deg:.2}°: at θ = {theta_deg:.0}° from the gap ({}) {} and {}; {}",
         if situation.round_bore { "the station with the thinnest film" } else { "the tightest point of the bore" },
+        if *film_um > 0.0 { format!("the film is {film_um:.3} µm thin") } else { "the surfaces are in full contact (no film left)".to_string() },
         match unbalanced { Some(r) => format!("{:.1} % of the load is left unbalanced", 100.0 * r), None => "its pressure has no finite value at any thinner film".to_string() },
         situation.advice()
     )]
@@ -162,6 +163,39 @@ mod tests {
         .advice();
         assert!(starved.contains("lubricant.oil_supply_um"), "{starved}");
         assert!(starved.contains(", or raise the oil supply"), "{starved}");
+    }
+
+    /// The load-capacity message gives the film's thickness, or says that
+    /// the surfaces are in full contact where none is left.
+    #[test]
+    fn a_load_capacity_message_says_where_the_film_is_gone() {
+        let e = |film_um: f64| {
+            SolveError::LoadCapacity {
+                crank_deg: -12.94,
+                theta_deg: 150.0,
+                film_um,
+                unbalanced: Some(0.153),
+                situation: CapacitySituation {
+                    elastic_surfaces: true,
+                    ..CapacitySituation::default()
+                },
+            }
+            .to_string()
+        };
+        let thin = e(0.0242);
+        assert!(
+            thin.contains("-12.94°") && thin.contains("θ = 150°"),
+            "{thin}"
+        );
+        assert!(
+            thin.contains("the film is 0.024 µm thin and 15.3 % of the load"),
+            "{thin}"
+        );
+        let gone = e(0.0);
+        assert!(
+            gone.contains("the surfaces are in full contact (no film left) and 15.3 %"),
+            "{gone}"
+        );
     }
 
     #[test]

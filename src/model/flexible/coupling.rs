@@ -674,9 +674,16 @@ impl FlexibleRing {
         {
             let (j_tight, mut c_tight) = tightest;
             // With elastic surfaces the clearance is the rigid-body approach
-            // (it may be negative): report the station's deformed film.
+            // (it may be negative, or far from the film where the iterate
+            // was a bracket's bound): report the station's deformed film,
+            // 0 where it is in full contact (h_min = max(h_c, 0)).
             if self.approach_m > 0.0 {
-                if let Some(l) = self.work.loads.get(j_tight).filter(|l| l.h_min_m > 0.0) {
+                if let Some(l) = self
+                    .work
+                    .loads
+                    .get(j_tight)
+                    .filter(|l| l.h_min_m > 0.0 || l.h_contact_min_m < 0.0)
+                {
                     c_tight = l.h_min_m;
                 }
             }
