@@ -31,6 +31,7 @@ impl Coupling {
             asp_nodes: Vec::with_capacity(n),
             asp_slope: Vec::with_capacity(n),
             asp_lu: DenseLu::default(),
+            jac_nodes: Vec::with_capacity(n),
             dp: vec![0.0; n],
             p_save: vec![0.0; n],
             h_save: vec![0.0; n],
@@ -431,6 +432,7 @@ impl Coupling {
         self.hmat = hmat;
         self.asp_nodes.clear();
         self.asp_slope.clear();
+        self.jac_nodes.clear();
         let Some(asp) = self.film.asperity().copied() else {
             return true;
         };
@@ -466,6 +468,7 @@ impl Coupling {
         }
         self.asp_lu.a = mat;
         self.asp_lu.m = m;
+        self.jac_nodes.extend_from_slice(&nodes);
         self.asp_nodes = nodes;
         self.asp_slope = slope;
         if !self.asp_lu.factor() {
@@ -492,13 +495,19 @@ impl Coupling {
 
     /// x = (I − C G Q_h)⁻¹ 1: the film's direct change with the clearance
     /// at fixed pressure (1 without asperity contact), into `xs`
-    /// (after `film_jacobian`, whose asperity LU and Zᵀ it uses).
+    /// (after `film_jacobian`, whose asperity LU and Zᵀ it uses). False,
+    /// with nothing computed, where a `film_at` since then has changed the
+    /// asperity nodes (a Newton step's line search evaluates the film at
+    /// the new pressure): the caller rebuilds the Jacobian first.
     pub(super) fn film_shift(&mut self) -> bool {
         let n = self.film.len();
         self.xs.iter_mut().for_each(|v| *v = 1.0);
         let m = self.asp_nodes.len();
         if m == 0 || self.blend == 0.0 {
             return true;
+        }
+        if self.asp_nodes != self.jac_nodes || self.zt.len() != m * n || self.asp_lu.m != m {
+            return false;
         }
         // x = 1 + Z x_A, (I − Z_AA) x_A = 1_A.
         let mut xa = vec![1.0; m];
@@ -508,5 +517,94 @@ impl Coupling {
             self.xs[i] = 1.0 + dot(z, &xa);
         }
         true
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::asperity::{AsperityModel, GtFunctions};
+    use crate::physics::lubricant::Lubricant;
+
+    /// `film_shift` combines the asperity block (LU and Zᵀ) of the last
+    /// `film_jacobian` with the current contact nodes; where a `film_at`
+    /// since then has moved the contact (a Newton step's line search), it
+    /// must refuse (false) rather than mix the two (an index past Zᵀ's end
+    /// panicked before), and a fresh Jacobian makes it work again, giving
+    /// x = (I − C G Q_h)⁻¹ 1 in (0, 1] (Q_h ≤ 0: as the clearance opens,
+    /// the asperity pressure falls and the surfaces spring back, so the
+    /// film opens by less than the clearance, least at the contact).
+    #[test]
+    fn the_film_shift_refuses_a_jacobian_of_other_contact_nodes() {
+        let n = 41;
+        let b = 1.15e-3;
+        let e = 1.115e11;
+        let x: Vec<f64> = (0..n)
+            .map(|i| -0.5 * b + b * i as f64 / (n - 1) as f64)
+            .collect();
+        let asp = AsperityModel {
+            sigma_m: 0.4e-6,
+            xi_kappa_sigma: 0.04,
+            sigma_over_kappa: 0.0854,
+            composite_modulus_pa: e,
+            functions: GtFunctions::Polynomial,
+        }
+        .prepared();
+        let mut c = Coupling::new(ElasticFilm::new(&x, n / 2, e, Some(asp)));
+        c.blend = 1.0;
+        let pa = 101_325.0;
+        let rheology = Lubricant {
+            viscosity_pa_s: 0.010,
+            density_kg_m3: 806.0,
+            reference_temp_k: 383.15,
+            pressure_viscosity_1_pa: 2e-8,
+            temperature_viscosity_1_k: 0.04,
+            thermal_expansion_1_k: 6.4e-4,
+        }
+        .at_temperature(383.15);
+        let hm: Vec<f64> = x
+            .iter()
+            .map(|&v| 0.3e-6 + 8e-6 * (2.0 * v / b).powi(2))
+            .collect();
+        let prob = FilmProblem {
+            h_m: &hm,
+            squeeze_m_s: 0.0,
+            dsqueeze_dshift_1_s: 0.0,
+            sliding_m_s: 1.0,
+            p_top_pa: pa,
+            p_bot_pa: pa,
+            p_cav_pa: pa,
+            rheology,
+            piezo: false,
+            rheology_iterations: 0,
+        };
+        // A contact film λ < 2 at the middle nodes only.
+        c.hc.copy_from_slice(&hm);
+        c.h.copy_from_slice(&hm);
+        let p: Vec<f64> = x
+            .iter()
+            .map(|&v| pa + 2e7 * (1.0 - (2.0 * v / b).powi(2)).max(0.0))
+            .collect();
+        assert!(c.film_jacobian(&prob, &p));
+        assert!(
+            !c.jac_nodes.is_empty() && c.jac_nodes.len() < n,
+            "{:?}",
+            c.jac_nodes
+        );
+        assert!(c.film_shift());
+        assert!(
+            c.xs.iter().all(|&v| v > 0.0 && v <= 1.0 + 1e-12),
+            "{:?}",
+            c.xs
+        );
+        assert!(c.xs[n / 2] < c.xs[0], "least at the contact: {:?}", c.xs);
+        let first = c.xs.clone();
+        // Another film's contact nodes (one more at each side).
+        let (lo, hi) = (c.jac_nodes[0], *c.jac_nodes.last().unwrap_or(&0));
+        c.asp_nodes = (lo.saturating_sub(1)..=(hi + 1).min(n - 1)).collect();
+        assert!(!c.film_shift(), "a Jacobian of other nodes is refused");
+        // Rebuilt at that film: accepted again, the same x.
+        assert!(c.film_jacobian(&prob, &p) && c.film_shift());
+        assert_eq!(c.xs, first);
     }
 }

@@ -263,6 +263,10 @@ pub(super) struct Coupling {
     asp_nodes: Vec<usize>,
     asp_slope: Vec<f64>,
     asp_lu: DenseLu,
+    /// The asperity nodes of the last `film_jacobian` (its Zᵀ's columns):
+    /// `film_at` rebuilds `asp_nodes` at each film, so after a Newton step
+    /// they may differ, and `film_shift` must then not combine the two.
+    jac_nodes: Vec<usize>,
     dp: Vec<f64>,
     p_save: Vec<f64>,
     h_save: Vec<f64>,

@@ -15,7 +15,11 @@ impl ReynoldsSolver {
         let h = std::mem::take(&mut c.h);
         self.film_slopes(prob, &h, c);
         c.h = h;
-        if !c.film_shift() {
+        // The asperity block of the last step's Jacobian, unless the line
+        // search's film at the solution has other contact nodes: then the
+        // film's Jacobian at the solution.
+        let shifted = c.film_shift() || (c.film_jacobian(prob, &self.p) && c.film_shift());
+        if !shifted {
             return f64::NAN;
         }
         let x = std::mem::take(&mut c.xs);
