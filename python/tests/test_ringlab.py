@@ -174,14 +174,24 @@ def test_a_run_releases_the_gil_and_stops_on_ctrl_c():
     assert len(ticks) > 20, f"{len(ticks)} ticks during the run"
 
     # Ctrl-C (a SIGINT delivered to the main thread) stops a long run: 50
-    # cycles, about 25 s uninterrupted (a tolerance of 1e-300 is never met;
-    # with 1e-12 the cycle was periodic after 3 cycles, 2.5 s, and on a
-    # loaded machine CI once saw that run end without the interrupt).
-    timer = threading.Timer(0.3, _thread.interrupt_main)
-    timer.start()
-    t0 = time.perf_counter()
-    with pytest.raises(KeyboardInterrupt):
-        ringlab.run(DISTORTED, model="flexible", set={"numerics.max_cycles": 50, "numerics.periodicity_tol": 1e-300})
-    timer.cancel()
-    # Between slices of 50 steps: well within a second of the interrupt.
-    assert time.perf_counter() - t0 < 3.0
+    # cycles, minutes uninterrupted (a tolerance of 1e-300 is never met;
+    # with 1e-12 the cycle was periodic after 3 cycles, 2.5 s).
+    # Python's own SIGINT handler is installed for the test: a Python
+    # started with SIGINT ignored (a background job of a non-interactive
+    # shell, `nohup ... &`) keeps it ignored, and then interrupt_main does
+    # nothing and the run goes on to its end (which is how CI once saw it
+    # end without the interrupt).
+    import signal
+
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        timer = threading.Timer(0.3, _thread.interrupt_main)
+        timer.start()
+        t0 = time.perf_counter()
+        with pytest.raises(KeyboardInterrupt):
+            ringlab.run(DISTORTED, model="flexible", set={"numerics.max_cycles": 50, "numerics.periodicity_tol": 1e-300})
+        timer.cancel()
+        # Between slices of 50 steps: well within a second of the interrupt.
+        assert time.perf_counter() - t0 < 3.0
+    finally:
+        signal.signal(signal.SIGINT, previous)
