@@ -55,6 +55,20 @@ pub struct RheologyAt {
 }
 
 impl Lubricant {
+    /// The seed's Table 1 oil (the shipped presets' lubricant), for the
+    /// crate's unit tests.
+    #[cfg(test)]
+    pub(crate) fn seed_table1() -> Self {
+        Self {
+            viscosity_pa_s: 0.010,
+            density_kg_m3: 806.0,
+            reference_temp_k: 383.15,
+            pressure_viscosity_1_pa: 2e-8,
+            temperature_viscosity_1_k: 0.04,
+            thermal_expansion_1_k: 6.4e-4,
+        }
+    }
+
     /// Houpert's piezo-viscous exponent Z = α0 Cp / ln(η0/η∞).
     pub fn z(&self) -> f64 {
         self.pressure_viscosity_1_pa * CP_PA / (self.viscosity_pa_s / ETA_INF_PA_S).ln()

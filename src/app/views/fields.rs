@@ -74,14 +74,19 @@ pub fn field_map_ui(
         rect.min + Vec2::new(44.0, 20.0),
         rect.max - Vec2::new(legend_w, 30.0),
     );
-    if nx == 0 || field.h_m.len() < nx * ns || plot.width() < 10.0 || plot.height() < 10.0 {
+    // The map's title, with "log scale" once the scale is known to be one.
+    let title = |log: bool| {
+        let scale_note = if log { ", log scale" } else { "" };
         painter.text(
             rect.left_top() + Vec2::new(6.0, 3.0),
             Align2::LEFT_TOP,
-            format!("{} ({})", kind.title(), kind.unit()),
+            format!("{} ({}{scale_note})", kind.title(), kind.unit()),
             FontId::proportional(12.0),
             text,
         );
+    };
+    if nx == 0 || field.h_m.len() < nx * ns || plot.width() < 10.0 || plot.height() < 10.0 {
+        title(false);
         painter.text(
             rect.center(),
             Align2::CENTER_CENTER,
@@ -112,17 +117,7 @@ pub fn field_map_ui(
         hi = lo + 1e-6;
     }
     let scale = ColourScale::new(kind, lo, hi);
-    painter.text(
-        rect.left_top() + Vec2::new(6.0, 3.0),
-        Align2::LEFT_TOP,
-        if scale.log {
-            format!("{} ({}, log scale)", kind.title(), kind.unit())
-        } else {
-            format!("{} ({})", kind.title(), kind.unit())
-        },
-        FontId::proportional(12.0),
-        text,
-    );
+    title(scale.log);
     let xe = cell_edges(&nodes_x_m.iter().map(|x| x * 1e3).collect::<Vec<_>>());
     let (x0, x1) = (xe[0], xe[nx]);
     let sx = |x: f64| plot.left() + ((x - x0) / (x1 - x0)) as f32 * plot.width();

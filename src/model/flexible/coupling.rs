@@ -6,6 +6,7 @@ use super::stations::{foundation_stiffness, group_same_states, offset_of, solve_
 use super::*;
 use crate::model::error::CapacitySituation;
 use crate::model::history::Rates;
+use crate::physics::conjunction::StationLoads;
 use crate::physics::reynolds::FilmError;
 
 /// What a step starts from (phase 1).
@@ -35,6 +36,13 @@ struct StepEnd {
     last_residuals: (f64, f64, f64),
     /// Iterations used.
     iterations: u32,
+}
+
+/// Whether a station's loads come from a solved film: h_min = max(h_c, 0)
+/// positive, or a contact film h_c below 0 (full contact); an unsolved
+/// station's loads are all zero.
+fn is_solved(l: &StationLoads) -> bool {
+    l.h_min_m > 0.0 || l.h_contact_min_m < 0.0
 }
 
 /// Whether the bracket of the smallest clearance has shrunk to 10⁻⁶ of
@@ -678,12 +686,7 @@ impl FlexibleRing {
             // was a bracket's bound): report the station's deformed film,
             // 0 where it is in full contact (h_min = max(h_c, 0)).
             if self.approach_m > 0.0 {
-                if let Some(l) = self
-                    .work
-                    .loads
-                    .get(j_tight)
-                    .filter(|l| l.h_min_m > 0.0 || l.h_contact_min_m < 0.0)
-                {
+                if let Some(l) = self.work.loads.get(j_tight).filter(|l| is_solved(l)) {
                     c_tight = l.h_min_m;
                 }
             }
@@ -724,17 +727,14 @@ impl FlexibleRing {
     /// load", or, where the contact film (the mean planes' separation) is
     /// negative, that the surfaces are in full contact there and by how
     /// much their mean planes overlap. Empty where no station has a solved
-    /// film (h_min = max(h_c, 0) positive, or a contact film h_c below 0;
-    /// an unsolved station's loads are all zero).
+    /// film ([`is_solved`]).
     pub(super) fn thinnest_film_note(&self) -> String {
         let Some((j, l)) = self
             .work
             .loads
             .iter()
             .enumerate()
-            .filter(|(_, l)| {
-                l.h_contact_min_m.is_finite() && (l.h_min_m > 0.0 || l.h_contact_min_m < 0.0)
-            })
+            .filter(|(_, l)| l.h_contact_min_m.is_finite() && is_solved(l))
             .min_by(|a, b| a.1.h_contact_min_m.total_cmp(&b.1.h_contact_min_m))
         else {
             return String::new();
@@ -767,7 +767,6 @@ impl FlexibleRing {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::conjunction::StationLoads;
 
     fn ring() -> FlexibleRing {
         let text = include_str!("../../../presets/crf450r_motored.toml");

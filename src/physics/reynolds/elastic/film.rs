@@ -553,15 +553,7 @@ mod tests {
         let mut c = Coupling::new(ElasticFilm::new(&x, n / 2, e, Some(asp)));
         c.blend = 1.0;
         let pa = 101_325.0;
-        let rheology = Lubricant {
-            viscosity_pa_s: 0.010,
-            density_kg_m3: 806.0,
-            reference_temp_k: 383.15,
-            pressure_viscosity_1_pa: 2e-8,
-            temperature_viscosity_1_k: 0.04,
-            thermal_expansion_1_k: 6.4e-4,
-        }
-        .at_temperature(383.15);
+        let rheology = Lubricant::seed_table1().at_temperature(383.15);
         let hm: Vec<f64> = x
             .iter()
             .map(|&v| 0.3e-6 + 8e-6 * (2.0 * v / b).powi(2))
