@@ -100,7 +100,11 @@ fn run_cases(cases: &[Case], extra: &[&str]) -> Vec<Failure> {
                 }
                 Err((e, collapse)) => Some(Failure {
                     collapse,
-                    line: format!("case {}: {e}\n    {}", c.index, c.command_line()),
+                    line: format!(
+                        "case {} ({secs:.1} s): {e}\n    {}",
+                        c.index,
+                        c.command_line()
+                    ),
                 }),
             }
         })
@@ -128,7 +132,7 @@ fn every_preset_and_model_runs_on_a_random_distorted_engine() {
 }
 
 #[test]
-#[ignore = "the full campaign (100 cases, about 7 minutes on two cores): a step of .ci/run"]
+#[ignore = "the full campaign (100 cases, about 25 minutes on two cores): a step of .ci/run"]
 fn full_campaign_runs_every_case_to_the_end_but_the_film_collapses() {
     let n: usize = std::env::var("RINGLAB_CAMPAIGN_CASES")
         .ok()
