@@ -39,15 +39,7 @@ fn slow_heavy_contact_is_hertzian() {
     let mut s = ReynoldsSolver::clustered(n, B, 0.0);
     let x = s.nodes_m().to_vec();
     s.set_elastic(Some(E), n / 2, None);
-    let rheology = Lubricant {
-        viscosity_pa_s: 0.010,
-        density_kg_m3: 806.0,
-        reference_temp_k: 383.15,
-        pressure_viscosity_1_pa: 2e-8,
-        temperature_viscosity_1_k: 0.04,
-        thermal_expansion_1_k: 6.4e-4,
-    }
-    .at_temperature(383.15);
+    let rheology = Lubricant::seed_table1().at_temperature(383.15);
     let hs: Vec<f64> = x.iter().map(|&v| CROWN * (2.0 * v / B).powi(2)).collect();
     // A trial clearance of 1 µm (the load-prescribed solve shifts it).
     let h: Vec<f64> = hs.iter().map(|v| v + 1e-6).collect();

@@ -38,15 +38,7 @@ fn conj() -> Conjunction {
 /// sliding both ways, closing and opening squeeze, isoviscous and
 /// piezo-viscous, converged and lagged rheology.
 fn states() -> Vec<StationState> {
-    let rheology = Lubricant {
-        viscosity_pa_s: 0.010,
-        density_kg_m3: 806.0,
-        reference_temp_k: 383.15,
-        pressure_viscosity_1_pa: 2e-8,
-        temperature_viscosity_1_k: 0.04,
-        thermal_expansion_1_k: 6.4e-4,
-    }
-    .at_temperature(393.15);
+    let rheology = Lubricant::seed_table1().at_temperature(393.15);
     let mut out = Vec::new();
     for (k, &c) in [3e-6, 1e-6, 6e-7, 4e-7, 2.5e-7, 8e-7, 2e-6]
         .iter()

@@ -5,14 +5,7 @@
 use ringlab::physics::lubricant::{Lubricant, P_REF_PA};
 
 fn oil() -> Lubricant {
-    Lubricant {
-        viscosity_pa_s: 0.010,
-        density_kg_m3: 806.0,
-        reference_temp_k: 383.15,
-        pressure_viscosity_1_pa: 2e-8,
-        temperature_viscosity_1_k: 0.04,
-        thermal_expansion_1_k: 6.4e-4,
-    }
+    Lubricant::seed_table1()
 }
 
 #[test]

@@ -43,15 +43,7 @@ fn conj(mass_conserving: bool) -> Conjunction {
 }
 
 fn rheology() -> RheologyAt {
-    Lubricant {
-        viscosity_pa_s: 0.010,
-        density_kg_m3: 806.0,
-        reference_temp_k: 383.15,
-        pressure_viscosity_1_pa: 2e-8,
-        temperature_viscosity_1_k: 0.04,
-        thermal_expansion_1_k: 6.4e-4,
-    }
-    .at_temperature(393.15)
+    Lubricant::seed_table1().at_temperature(393.15)
 }
 
 fn state(c: f64, u: f64, squeeze: f64, piezo: bool) -> StationState {

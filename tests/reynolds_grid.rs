@@ -16,15 +16,7 @@ fn load(n: usize, h0: f64, u: f64, squeeze: f64, p_top: f64) -> f64 {
         .iter()
         .map(|x| h0 + 8e-6 * (x / (0.5 * B)).powi(2))
         .collect();
-    let rheo = Lubricant {
-        viscosity_pa_s: 0.010,
-        density_kg_m3: 806.0,
-        reference_temp_k: 383.15,
-        pressure_viscosity_1_pa: 2e-8,
-        temperature_viscosity_1_k: 0.04,
-        thermal_expansion_1_k: 6.4e-4,
-    }
-    .at_temperature(373.15);
+    let rheo = Lubricant::seed_table1().at_temperature(373.15);
     let r = s
         .solve(&FilmProblem {
             h_m: &h,

@@ -41,15 +41,7 @@ fn state(c: f64, sq: f64, iters: usize) -> StationState {
         p_top_pa: 2.525e6,
         p_bot_pa: 101325.0,
         p_cav_pa: 0.0,
-        rheology: Lubricant {
-            viscosity_pa_s: 0.010,
-            density_kg_m3: 806.0,
-            reference_temp_k: 383.15,
-            pressure_viscosity_1_pa: 2e-8,
-            temperature_viscosity_1_k: 0.04,
-            thermal_expansion_1_k: 6.4e-4,
-        }
-        .at_temperature(383.15),
+        rheology: Lubricant::seed_table1().at_temperature(383.15),
         piezo: true,
         rheology_iterations: iters,
     }

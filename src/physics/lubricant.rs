@@ -55,10 +55,10 @@ pub struct RheologyAt {
 }
 
 impl Lubricant {
-    /// The seed's Table 1 oil (the shipped presets' lubricant), for the
-    /// crate's unit tests.
-    #[cfg(test)]
-    pub(crate) fn seed_table1() -> Self {
+    /// The seed's Table 1 oil (the shipped presets' lubricant): η0 = 10
+    /// mPa·s and ρ0 = 806 kg/m³ at T0 = 383.15 K, α0 = 2e−8 1/Pa, β0 =
+    /// 0.04 1/K, γ = 6.4e−4 1/K; the tests' reference oil.
+    pub fn seed_table1() -> Self {
         Self {
             viscosity_pa_s: 0.010,
             density_kg_m3: 806.0,

@@ -6,15 +6,7 @@ use ringlab::physics::reynolds::{FilmProblem, ReynoldsSolver};
 
 /// An oil at its reference state: η = 10 mPa·s exactly at ambient pressure.
 pub fn rheology() -> RheologyAt {
-    Lubricant {
-        viscosity_pa_s: 0.010,
-        density_kg_m3: 806.0,
-        reference_temp_k: 383.15,
-        pressure_viscosity_1_pa: 2e-8,
-        temperature_viscosity_1_k: 0.04,
-        thermal_expansion_1_k: 6.4e-4,
-    }
-    .at_temperature(383.15)
+    Lubricant::seed_table1().at_temperature(383.15)
 }
 
 /// An isoviscous, incompressible problem.
