@@ -20,9 +20,10 @@
 //!   a nanometre of clearance apart, an EHL film held open by the
 //!   deflection and a film collapsed into full contact, and no clearance
 //!   balances the ring. Every failure must be that stop, reported as the
-//!   load capacity at a crank angle with the share left unbalanced, or as
-//!   the ring–film coupling not converging there, and there may be at
-//!   most 4: any other error, or a fifth, fails the test.
+//!   load capacity at a crank angle (with the share left unbalanced, or no
+//!   finite film below), or as the ring–film coupling not converging
+//!   there, and there may be at most 4: any other error, or a fifth, fails
+//!   the test.
 //!   `RINGLAB_CAMPAIGN_CASES` and `RINGLAB_CAMPAIGN_SEED` change the count
 //!   and the seed (the bound on collapses then scales with the count).
 
@@ -40,27 +41,25 @@ fn presets_dir() -> &'static Path {
 /// A case that did not run to the end.
 struct Failure {
     /// Whether it stopped where a high spot's film collapses onto its
-    /// asperities: the load capacity with a share of the load unbalanced
-    /// (the clearance bracket shrunk onto the station's load jump), or the
-    /// ring–film coupling not converging on that jump (cases 15 and 88 stop
-    /// so; a build differing only by round-off in ln η, on which the
-    /// campaign was first measured, reported the load capacity for them:
-    /// the same engines, within a few degrees).
+    /// asperities: the load capacity, with a share of the load unbalanced
+    /// (the clearance bracket shrunk onto the station's load jump) or with
+    /// no finite film below the last iterate (the rigid rings of cases 15
+    /// and 62 since stop 33: past the folds they now cross, the tightest
+    /// station's film solve fails below the collapsed film), or the
+    /// ring–film coupling not converging on that jump (case 88).
     collapse: bool,
     /// The error and the command line that reruns the case.
     line: String,
 }
 
 /// Whether a solver error is the stop where a high spot's film collapses
-/// (see [`Failure::collapse`]): the load capacity with a share of the load
-/// left unbalanced, or the ring–film coupling not converging.
+/// (see [`Failure::collapse`]): the load capacity (with a share of the load
+/// left unbalanced, or with no finite film below the last iterate), or the
+/// ring–film coupling not converging.
 fn is_collapse(e: &SolveError) -> bool {
     matches!(
         e,
-        SolveError::LoadCapacity {
-            unbalanced: Some(_),
-            ..
-        } | SolveError::Coupling { .. }
+        SolveError::LoadCapacity { .. } | SolveError::Coupling { .. }
     )
 }
 

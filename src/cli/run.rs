@@ -277,6 +277,20 @@ fn print_report(r: &CycleResult, p: &crate::model::Params) {
             s.mean_strain_energy_J, s.mean_coupling_iterations, s.max_coupling_iterations
         );
     }
+    if s.steps_at_load_jump > 0 {
+        println!(
+            "{} steps accepted at a jump of the film's load, up to {} % of the load left unbalanced (docs/model.md §9)",
+            s.steps_at_load_jump,
+            sig(100.0 * s.max_load_jump_fraction, 2)
+        );
+    }
+    if s.steps_mixed_at_fold > 0 {
+        println!(
+            "{} steps balanced across a fold of a high spot's film (held open or collapsed onto its asperities) by mixing the two, the load jumping by up to {} % there (docs/model.md §9)",
+            s.steps_mixed_at_fold,
+            sig(100.0 * s.max_fold_jump_fraction, 2)
+        );
+    }
     println!(
         "{} cycles ({}), {} steps, {:.1} force-balance iterations per step, {:.3} s",
         s.cycles,

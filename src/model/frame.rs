@@ -74,6 +74,10 @@ pub struct Frame {
     /// `balance::LOAD_JUMP_ACCEPT`); 0 where the balance holds to its
     /// tolerance.
     pub load_jump_fraction: f64,
+    /// The jump of the ring's film load, relative to the load, across a
+    /// fold of a film at which the rigid ring's step was balanced by mixing
+    /// the films on either side (docs/model.md §12.3); 0 where not so.
+    pub fold_jump_fraction: f64,
     /// Top-land pressure P1 (Pa), blow-by model.
     pub p_topland_pa: f64,
     /// Groove pressure behind the ring P2 (Pa), blow-by model.
@@ -153,6 +157,7 @@ impl Frame {
             coupling_iterations: 0,
             substeps: 1,
             load_jump_fraction: 0.0,
+            fold_jump_fraction: 0.0,
             p_topland_pa: nan,
             p_behind_ring_pa: nan,
             p_second_land_pa: nan,

@@ -89,6 +89,13 @@ pub struct Summary {
     /// residual so accepted, relative to the load (0 if none).
     pub steps_at_load_jump: usize,
     pub max_load_jump_fraction: f64,
+    /// Steps of the cycle at which a rigid ring's film load jumped across
+    /// a fold of a film (two solutions at one clearance: held open by the
+    /// deflection, or collapsed onto the asperities) and the step was
+    /// balanced by mixing the films on either side, and the largest such
+    /// jump relative to the load (0 if none; docs/model.md §12.3).
+    pub steps_mixed_at_fold: usize,
+    pub max_fold_jump_fraction: f64,
     /// Cycle-mean gas power loss (W), blow-by model (NaN otherwise).
     pub mean_power_gas_W: f64,
     /// Mean gas power / mean friction power (−).
@@ -408,6 +415,14 @@ pub fn summarize(frames: &[Frame], ctx: &SummaryContext<'_>) -> Summary {
         max_load_jump_fraction: frames
             .iter()
             .map(|f| f.load_jump_fraction.abs())
+            .fold(0.0, f64::max),
+        steps_mixed_at_fold: frames
+            .iter()
+            .filter(|f| f.fold_jump_fraction != 0.0)
+            .count(),
+        max_fold_jump_fraction: frames
+            .iter()
+            .map(|f| f.fold_jump_fraction.abs())
             .fold(0.0, f64::max),
         wall_time_s: f64::NAN,
     }

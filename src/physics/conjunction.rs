@@ -91,6 +91,40 @@ pub struct StationLoads {
     pub film: FilmSummary,
 }
 
+impl StationLoads {
+    /// A station whose arc lies on two solutions of its film at one
+    /// clearance, a share `share_b` ∈ [0, 1] of it on `b`'s and the rest on
+    /// `a`'s (the films on either side of a fold of the load, docs/model.md
+    /// §12.3): loads, their slopes, friction and contact length are the
+    /// share-weighted means (per unit length, so they add along the arc);
+    /// the smallest films and the largest pressure are those of the two
+    /// together. The film's solve details are the larger share's.
+    pub fn mixed(a: &Self, b: &Self, share_b: f64) -> Self {
+        let mix = |x: f64, y: f64| (1.0 - share_b) * x + share_b * y;
+        // The extremes of the films the arc holds (one only at φ = 0 or 1).
+        let smallest = |x: f64, y: f64| match share_b {
+            s if s <= 0.0 => x,
+            s if s >= 1.0 => y,
+            _ => x.min(y),
+        };
+        let mut film = if share_b > 0.5 { b.film } else { a.film };
+        film.load_n_per_m = mix(a.film.load_n_per_m, b.film.load_n_per_m);
+        film.p_max_pa = -smallest(-a.film.p_max_pa, -b.film.p_max_pa);
+        Self {
+            w_hydro: mix(a.w_hydro, b.w_hydro),
+            dw_hydro: mix(a.dw_hydro, b.dw_hydro),
+            w_asperity: mix(a.w_asperity, b.w_asperity),
+            dw_asperity: mix(a.dw_asperity, b.dw_asperity),
+            contact_length_m: mix(a.contact_length_m, b.contact_length_m),
+            friction_viscous: mix(a.friction_viscous, b.friction_viscous),
+            friction_boundary: mix(a.friction_boundary, b.friction_boundary),
+            h_min_m: smallest(a.h_min_m, b.h_min_m),
+            h_contact_min_m: smallest(a.h_contact_min_m, b.h_contact_min_m),
+            film,
+        }
+    }
+}
+
 /// One station's conjunction: the grid, the sampled face profile and the
 /// work arrays.
 #[derive(Debug, Clone)]
@@ -413,5 +447,67 @@ impl Conjunction {
         let mut l = self.loads(st)?;
         self.friction(st, &mut l);
         Ok(l)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `StationLoads::mixed`: an arc a share φ on one film and 1 − φ on the
+    /// other carries the share-weighted loads and friction (they are per
+    /// unit length), and shows the thinner film and the higher peak of the
+    /// two; φ = 0 and φ = 1 give either film back.
+    #[test]
+    fn a_mixed_station_weighs_loads_by_share_and_keeps_the_extremes() {
+        let open = StationLoads {
+            w_hydro: 5.0e4,
+            w_asperity: 1.0e3,
+            friction_viscous: 20.0,
+            friction_boundary: 2.0,
+            contact_length_m: 1e-5,
+            h_min_m: 5e-8,
+            h_contact_min_m: 5e-8,
+            film: FilmSummary {
+                load_n_per_m: 5.0e4,
+                p_max_pa: 3.0e8,
+                ..FilmSummary::default()
+            },
+            ..StationLoads::default()
+        };
+        let collapsed = StationLoads {
+            w_hydro: 2.0e3,
+            w_asperity: 2.6e4,
+            friction_viscous: 4.0,
+            friction_boundary: 30.0,
+            contact_length_m: 4e-4,
+            h_min_m: 0.0,
+            h_contact_min_m: -6.3e-7,
+            film: FilmSummary {
+                load_n_per_m: 2.0e3,
+                p_max_pa: 1.0e8,
+                ..FilmSummary::default()
+            },
+            ..StationLoads::default()
+        };
+        let m = StationLoads::mixed(&open, &collapsed, 0.25);
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs().max(1.0);
+        assert!(close(m.w_hydro, 0.75 * 5.0e4 + 0.25 * 2.0e3));
+        assert!(close(m.w_asperity, 0.75 * 1.0e3 + 0.25 * 2.6e4));
+        assert!(close(m.friction_viscous, 0.75 * 20.0 + 0.25 * 4.0));
+        assert!(close(m.friction_boundary, 0.75 * 2.0 + 0.25 * 30.0));
+        assert!(close(m.contact_length_m, 0.75 * 1e-5 + 0.25 * 4e-4));
+        assert!(close(m.film.load_n_per_m, m.w_hydro));
+        assert_eq!(m.h_min_m, 0.0);
+        assert_eq!(m.h_contact_min_m, -6.3e-7);
+        assert_eq!(m.film.p_max_pa, 3.0e8);
+        assert_eq!(
+            StationLoads::mixed(&open, &collapsed, 0.0).w_hydro,
+            open.w_hydro
+        );
+        assert_eq!(
+            StationLoads::mixed(&open, &collapsed, 1.0).w_asperity,
+            collapsed.w_asperity
+        );
     }
 }

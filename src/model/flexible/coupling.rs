@@ -21,6 +21,28 @@ struct StepStart {
     h: f64,
 }
 
+/// Steps of the search for a fold's lower end (`mix_across_fold`): ×4
+/// from 1e−6 of the clearance, to 1.6 %.
+const FOLD_SEARCH: i32 = 8;
+
+/// Largest distance of a fold's ends from the bracket, in σ (the composite
+/// roughness): a quarter, well inside the asperities' reach, so that the
+/// films that do not jump are the same at both ends.
+const FOLD_WIDTH: f64 = 0.25;
+
+/// One end of a fold of the ring's film load (`mix_across_fold`): a solved
+/// iterate's smallest clearance c and ring clearance h (m), its balance
+/// residual r and the residual's scale (N), and its stations' loads with
+/// their friction.
+#[derive(Clone)]
+struct FoldEnd {
+    c: f64,
+    h: f64,
+    r: f64,
+    scale: f64,
+    loads: Vec<StationLoads>,
+}
+
 /// Where a step that did not converge ended (for its error).
 struct StepEnd {
     /// The last iterate's h_m (m).
@@ -119,6 +141,12 @@ impl FlexibleRing {
         // pressure: the root lies where the film has none (the load
         // capacity), also if later iterates (a shape still moving) wander.
         let mut capacity_seen = false;
+        // The films of the solved iterates closest to the root from either
+        // side, kept only on a step's last try (`fold_mix`): the ends of a
+        // fold the bracket may close onto.
+        let mut fold_ends: [Option<FoldEnd>; 2] = [None, None];
+        // |r| of the last settled iterate (N), for the last try's bisection.
+        let mut prev_abs_r = f64::INFINITY;
         // ∂u̇/∂u of Newmark's velocity update: the same for every station.
         let dudot_du = self.modal.newmark_velocity(dt, 0.0, 0.0, 0.0, 0.0).1;
         for it in 1..=MAX_COUPLING_ITERATIONS {
@@ -225,6 +253,9 @@ impl FlexibleRing {
                             bracket.0 = None;
                         }
                     }
+                    if self.fold_mix && self.rigid {
+                        fold_ends[usize::from(r >= 0.0)] = Some(self.fold_end(c_min, h, r, scale));
+                    }
                 } else {
                     bracket = (None, None);
                 }
@@ -232,9 +263,20 @@ impl FlexibleRing {
             let mut h_new = (h + dh).max(0.2 * c_min - offset).min(5.0 * c_min - offset);
             if let (Some(lo), Some(hi)) = bracket {
                 let c_new = h_new + offset;
-                if !(c_new > lo && c_new < hi) {
+                // On a step's last try, a Newton step that has not halved
+                // the residual since the last one is replaced by bisection
+                // too (safeguarded Newton): the balance's slope from the
+                // films' tangents can overstate the secant many times
+                // (where a station is near a fold of its film), and the
+                // iterates then crawl inside the bracket until the
+                // iterations are spent.
+                let crawling = self.fold_mix && settled && r.abs() > 0.5 * prev_abs_r;
+                if crawling || !(c_new > lo && c_new < hi) {
                     h_new = (lo * hi).sqrt() - offset;
                 }
+            }
+            if settled {
+                prev_abs_r = r.abs();
             }
             self.ring_update(dt, applied, h, h_new)?;
             // Convergence of the deflection Δ = −(u − ū): the mean ū is
@@ -306,23 +348,171 @@ impl FlexibleRing {
                 self.work.u[j] += alpha * (self.work.u_new[j] - self.work.u[j]);
             }
         }
+        // The load's jump across a fold of a film, where the step was
+        // balanced by mixing the films on either side (0: not so).
+        let mut fold_jump = 0.0;
         if !converged {
-            return Err(self.step_failure(
-                ctx,
-                &StepEnd {
-                    h,
-                    bracket,
-                    capacity_seen,
-                    last_film_failure,
-                    last_residuals,
-                    iterations,
-                },
-            ));
+            let mixed = if self.fold_mix {
+                self.mix_across_fold(ctx, bc, &rates, dudot_du, applied, bracket, fold_ends)
+            } else {
+                None
+            };
+            let Some((h_mixed, jump_size)) = mixed else {
+                return Err(self.step_failure(
+                    ctx,
+                    &StepEnd {
+                        h,
+                        bracket,
+                        capacity_seen,
+                        last_film_failure,
+                        last_residuals,
+                        iterations,
+                    },
+                ));
+            };
+            h = h_mixed;
+            fold_jump = jump_size;
+            jump = 0.0;
         }
-        self.accept_step(ctx, h, applied, iterations, frame);
+        self.accept_step(ctx, h, applied, iterations, fold_jump == 0.0, frame);
         // Recorded only beyond the coupling's own tolerance.
         frame.load_jump_fraction = if jump.abs() > JUMP_TOL { jump } else { 0.0 };
+        frame.fold_jump_fraction = fold_jump;
         Ok(())
+    }
+
+    /// The rigid ring's balance across a fold of a film's load: the
+    /// clearance bracket has shrunk to 1e−6 of itself and the ring's load
+    /// jumps across it from too much (r < 0) to too little (r > 0). A film
+    /// held open by its deflection on one side and collapsed onto its
+    /// asperities on the other (two solutions at one clearance,
+    /// docs/model.md §12.3): the balance's root lies on the branch between
+    /// them, on which the load grows with the clearance and which a
+    /// clearance-prescribed solve cannot reach. With the ring's stations
+    /// each standing for an arc of it, the continuous ring would pass the
+    /// fold one point of its arc at a time: so the stations are given the
+    /// mix of the films at the two ends that balances the ring, a share
+    /// φ = r_lo/(r_lo − r_hi) of their arc on the upper end's film
+    /// ([`StationLoads::mixed`]; the stations that do not jump are the same
+    /// film at both ends, to the ends' distance). The ends are the solved
+    /// iterates `ends` nearest the bracket from below and above (`fold_end`);
+    /// where the bracket's lower bound was a film with no finite pressure
+    /// (the middle branch), the lower end is solved below it instead,
+    /// [`FOLD_SEARCH`] steps ×4 from 1e−6 of the clearance, where only the
+    /// film held open remains. Either end must lie within [`FOLD_WIDTH`] σ
+    /// of the bracket. Swift–Stieber films only (a mass-conserving film's
+    /// state is not a mix). Returns the ring's h and the jump
+    /// (r_hi − r_lo, relative to the load), or None where the step's own
+    /// error stands.
+    #[allow(clippy::too_many_arguments)]
+    fn mix_across_fold(
+        &mut self,
+        ctx: &StepContext,
+        bc: &Boundary,
+        rates: &Rates,
+        dudot_du: f64,
+        applied: f64,
+        bracket: (Option<f64>, Option<f64>),
+        ends: [Option<FoldEnd>; 2],
+    ) -> Option<(f64, f64)> {
+        let (Some(c_lo), Some(c_hi)) = bracket else {
+            return None;
+        };
+        if !self.rigid
+            || !bracket_collapsed(bracket)
+            || self.stations.iter().any(|s| s.is_mass_conserving())
+        {
+            return None;
+        }
+        let width = FOLD_WIDTH * self.rc.sigma;
+        let near = |e: &FoldEnd| (e.c - c_lo).abs().max((e.c - c_hi).abs()) <= width;
+        let [lo, hi] = ends;
+        let hi = hi.filter(|e| near(e) && e.r > 0.0)?;
+        let lo = match lo.filter(|e| near(e) && e.r < 0.0) {
+            Some(e) => e,
+            None => self.fold_end_below(ctx, bc, rates, dudot_du, applied, c_lo, c_hi - width)?,
+        };
+        let share_hi = lo.r / (lo.r - hi.r);
+        for j in 0..self.work.u.len() {
+            self.work.loads[j] = StationLoads::mixed(&lo.loads[j], &hi.loads[j], share_hi);
+        }
+        let h = (1.0 - share_hi) * lo.h + share_hi * hi.h;
+        Some((h, (hi.r - lo.r) / hi.scale))
+    }
+
+    /// The films of the iterate just solved and balanced, with their
+    /// friction, as an end of a fold (see `mix_across_fold`): at smallest
+    /// clearance `c` (m), ring clearance `h` (m), residual `r` and its
+    /// scale (N).
+    fn fold_end(&self, c: f64, h: f64, r: f64, scale: f64) -> FoldEnd {
+        let mut loads = self.work.loads.clone();
+        for (j, l) in loads.iter_mut().enumerate() {
+            if self.work.rep[j] == j {
+                self.stations[j].friction(&self.work.states[j], l);
+            }
+        }
+        for j in 0..loads.len() {
+            let r = self.work.rep[j];
+            if r != j {
+                loads[j] = loads[r];
+            }
+        }
+        FoldEnd {
+            c,
+            h,
+            r,
+            scale,
+            loads,
+        }
+    }
+
+    /// A fold's lower end solved below the bracket's lower bound `c_lo`
+    /// (m), down to `c_floor`: the first solved iterate with too much load
+    /// (r < 0) of [`FOLD_SEARCH`] ×4 steps from 1e−6 of `c_lo`.
+    #[allow(clippy::too_many_arguments)]
+    fn fold_end_below(
+        &mut self,
+        ctx: &StepContext,
+        bc: &Boundary,
+        rates: &Rates,
+        dudot_du: f64,
+        applied: f64,
+        c_lo: f64,
+        c_floor: f64,
+    ) -> Option<FoldEnd> {
+        let ubar = self.mean(&self.work.u);
+        let offset = offset_of(&self.bore_gap, &self.work.u, ubar) + self.approach_m;
+        for a in 0..FOLD_SEARCH {
+            let c = c_lo * (1.0 - 1e-6 * 4f64.powi(a));
+            if c < c_floor {
+                return None;
+            }
+            let h = c - offset;
+            self.station_states(ctx, bc, rates, h, dudot_du, false);
+            if self.solve_films().is_err() {
+                continue;
+            }
+            let res = self.balance(applied, h, rates, dudot_du);
+            if res.settled && res.r < 0.0 {
+                let scale = self.total_len * applied.abs().max(res.total / self.total_len);
+                return Some(self.fold_end(c, h, res.r, scale));
+            }
+        }
+        None
+    }
+
+    /// Each station's friction (and contact length) from its film just
+    /// solved, into its loads; a station sharing an earlier one's film
+    /// (rep[j] < j) shares its loads.
+    fn station_frictions(&mut self) {
+        for j in 0..self.work.u.len() {
+            let r = self.work.rep[j];
+            if r == j {
+                self.stations[j].friction(&self.work.states[j], &mut self.work.loads[j]);
+            } else {
+                self.work.loads[j] = self.work.loads[r];
+            }
+        }
     }
 
     /// Phase 1, the start of a step: the bore where the ring is now, the
@@ -545,13 +735,16 @@ impl FlexibleRing {
     }
 
     /// Phase 6, the accepted step: the ring's new state, the clearance
-    /// history, the stations' friction and the frame's ring values.
+    /// history, the stations' friction (`with_friction`; else already in
+    /// the loads, as for a step mixed across a fold) and the frame's ring
+    /// values.
     fn accept_step(
         &mut self,
         ctx: &StepContext,
         h: f64,
         applied: f64,
         iterations: u32,
+        with_friction: bool,
         frame: &mut Frame,
     ) {
         let (n, dt) = (self.work.u.len(), ctx.dt_s);
@@ -565,16 +758,11 @@ impl FlexibleRing {
         let mut h_min = f64::INFINITY;
         let mut h_contact_min = f64::INFINITY;
         let mut j_min = 0;
+        if with_friction {
+            self.station_frictions();
+        }
         for j in 0..n {
             self.work.delta[j] = -(self.work.u[j] - ubar);
-            // A station sharing an earlier one's film shares its friction
-            // (rep[j] < j, already computed into loads[rep[j]]).
-            let r = self.work.rep[j];
-            if r == j {
-                self.stations[j].friction(&self.work.states[j], &mut self.work.loads[j]);
-            } else {
-                self.work.loads[j] = self.work.loads[r];
-            }
             let l = self.work.loads[j];
             let w = self.trib[j] * self.rc.circ / self.total_len;
             sums.w_hydro += w * l.w_hydro;

@@ -161,6 +161,10 @@ pub struct FlexibleRing {
     /// [`LOAD_JUMP_ACCEPT`] for the last try of a step whose sub-steps
     /// all met such a jump.
     jump_accept: f64,
+    /// Whether a rigid ring's step whose clearance bracket collapses onto
+    /// a fold of a film's load is balanced by mixing the films on either
+    /// side (`mix_across_fold`): the last try of [`FlexibleRing::step`].
+    fold_mix: bool,
     /// Scratch space of the coupled step.
     work: Workspace,
     /// The step's rigid-body approach allowance H (m,
@@ -220,6 +224,7 @@ impl FlexibleRing {
             last_step: None,
             k_cap: FOUNDATION_CAP_MODULI * p.asperity_model().composite_modulus_pa,
             jump_accept: JUMP_TOL,
+            fold_mix: false,
             work,
             approach_m: 0.0,
         };
@@ -365,8 +370,11 @@ impl FlexibleRing {
     /// help the coupling. Should the step and its sub-steps meet a jump of
     /// the film's load (`SolveError::LoadJump`), the whole step is tried
     /// once more accepting a jump up to [`LOAD_JUMP_ACCEPT`] of the load,
-    /// recorded in the frame. Only when that fails too does the error
-    /// reach the caller.
+    /// recorded in the frame. A rigid ring's step that still runs out of
+    /// load capacity, or whose coupling does not converge, is tried once
+    /// more balancing the ring across a fold of a film's load by mixing the
+    /// films on either side (`mix_across_fold`, recorded in the frame).
+    /// Only when that fails too does the error reach the caller.
     pub fn step(
         &mut self,
         ctx: &StepContext,
@@ -447,6 +455,36 @@ impl FlexibleRing {
             self.jump_accept = LOAD_JUMP_ACCEPT;
             let outcome = self.step_once(ctx, bc, frame);
             self.jump_accept = JUMP_TOL;
+            match outcome {
+                Ok(()) => {
+                    frame.substeps = 1;
+                    self.last_step = Some((*ctx, *bc));
+                    return Ok(());
+                }
+                Err(e) if e.may_pass_with_smaller_steps() => last_err = e,
+                Err(e) => return Err(e),
+            }
+        }
+        // The last try of a rigid ring's step that ran out of load
+        // capacity, or whose coupling did not converge: the bracket may
+        // have closed onto a fold of a film's load, across which the step
+        // is balanced by mixing the films on either side
+        // (`mix_across_fold`), recorded in the frame.
+        if self.rigid
+            && matches!(
+                last_err,
+                SolveError::LoadCapacity { .. } | SolveError::Coupling { .. }
+            )
+        {
+            self.restore_step_start(
+                &start_state,
+                &start_films,
+                &start_deformation,
+                start_history,
+            );
+            self.fold_mix = true;
+            let outcome = self.step_once(ctx, bc, frame);
+            self.fold_mix = false;
             match outcome {
                 Ok(()) => {
                     frame.substeps = 1;

@@ -334,14 +334,19 @@ impl ReynoldsSolver {
                     &mut steps,
                 )
                 .is_ok();
+            let mut whole_slope = f64::NAN;
             if direct {
                 slope = self.dense_sensitivity(prob, c);
+                whole_slope = slope + c.asperity_load_slope(&self.wgt);
             }
             // The solution must lie on the branch that joins the thick,
-            // lightly loaded film, where the load falls as the clearance
-            // grows (dw/dc < 0); a solution on the thicker branch beyond the
+            // lightly loaded film, where the station's load falls as the
+            // clearance grows (dw/dc < 0, the hydrodynamic and the asperity
+            // load together: in full contact the asperities carry most of
+            // it, and the hydrodynamic share may grow with the clearance
+            // as they unload); a solution on the thicker branch beyond the
             // minimum of c(W) is rejected.
-            if !(direct && slope < 0.0) {
+            if !(direct && whole_slope < 0.0) {
                 // The continuation's family holds the film's own rate of
                 // change ∂h/∂t = ċ(c) + ∂d/∂t fixed as a function of the
                 // film: the trial clearance c' = c + shift only splits the
@@ -382,7 +387,7 @@ impl ReynoldsSolver {
                     &mut steps,
                 )?;
                 slope = self.dense_sensitivity(prob, c);
-                if !(slope < 0.0) {
+                if !(slope + c.asperity_load_slope(&self.wgt) < 0.0) {
                     return Err(unbounded(steps));
                 }
             }

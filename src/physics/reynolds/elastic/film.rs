@@ -5,6 +5,23 @@
 use super::*;
 
 impl Coupling {
+    /// dw_a/dc (N/m²) of the asperity load w_a = ∫ p_a(h_c) dx at the
+    /// solution, after `dense_sensitivity` (its dh/dc): Σ wᵢ (dp_a/dh_c)ᵢ
+    /// (dh/dc)ᵢ with the trapezoid weights `wgt` (m); ≤ 0. With the
+    /// hydrodynamic dw_h/dc it gives the slope of the station's whole load,
+    /// the one a clearance-driven balance sees. 0 without asperities.
+    pub(super) fn asperity_load_slope(&self, wgt: &[f64]) -> f64 {
+        let Some(asp) = self.film.asperity().copied() else {
+            return 0.0;
+        };
+        self.hc
+            .iter()
+            .zip(&self.dh_dc)
+            .zip(wgt)
+            .map(|((&hc, &d), &w)| w * asp.at(hc).dpressure_dh * d)
+            .sum()
+    }
+
     pub(in crate::physics::reynolds) fn new(film: ElasticFilm) -> Self {
         let n = film.len();
         Self {

@@ -108,7 +108,12 @@
 //! in a sub-step) a trial clearance a micrometre away saw 0.4 m/s of
 //! squeeze, a film unlike the one sought, and the path failed where the
 //! solution exists. Only solutions with
-//! dw/dc < 0 are returned at a fixed clearance: with the squeeze rate tied
+//! dw/dc < 0 are returned at a fixed clearance, w the station's whole load
+//! w_h + w_a (in full contact the asperities carry most of it, and as they
+//! unload with a growing clearance the hydrodynamic share w_h may grow:
+//! judged on w_h alone, such films were refused at every clearance below
+//! a high spot's collapsed film, and the ring's balance had nowhere to
+//! go): with the squeeze rate tied
 //! to the clearance the load can pass through a maximum as the contact
 //! widens (its squeeze film then stands thicker), beyond which a load has
 //! a solution only at a larger clearance, on a branch where dw/dc > 0; a
