@@ -14,8 +14,8 @@
 //!   cycles; every one must run to the end.
 //! - `full_campaign_runs_every_case_to_the_end_but_the_film_collapses`
 //!   (`-- --ignored`, a step of `.ci/run`): cases 15–114. Measured: 96 of
-//!   100 run to the end (13.5 min of CPU in all; the longest 371 s). The
-//!   other 4 stop where a high spot's film collapses onto its asperities
+//!   100 run to the end (about 62 min of CPU in all at stop 33, 33 of them
+//!   in the 4 that stop; the longest, case 62, 837 s). The other 4 stop where a high spot's film collapses onto its asperities
 //!   (docs/validation.md §3): the station's load jumps between two films
 //!   a nanometre of clearance apart, an EHL film held open by the
 //!   deflection and a film collapsed into full contact, and no clearance
@@ -131,7 +131,7 @@ fn every_preset_and_model_runs_on_a_random_distorted_engine() {
 }
 
 #[test]
-#[ignore = "the full campaign (100 cases, about 25 minutes on two cores): a step of .ci/run"]
+#[ignore = "the full campaign (100 cases, about 35 minutes on two cores): a step of .ci/run"]
 fn full_campaign_runs_every_case_to_the_end_but_the_film_collapses() {
     let n: usize = std::env::var("RINGLAB_CAMPAIGN_CASES")
         .ok()
