@@ -43,10 +43,10 @@ struct Failure {
     /// Whether it stopped where a high spot's film collapses onto its
     /// asperities: the load capacity, with a share of the load unbalanced
     /// (the clearance bracket shrunk onto the station's load jump) or with
-    /// no finite film below the last iterate (the rigid rings of cases 15
-    /// and 62 since stop 33: past the folds they now cross, the tightest
-    /// station's film solve fails below the collapsed film), or the
-    /// ring–film coupling not converging on that jump (case 88).
+    /// no finite film below the last iterate (the rigid ring of case 15
+    /// since stop 33: past the folds it now crosses, the tightest station's
+    /// film solve fails below the collapsed film), or the ring–film
+    /// coupling not converging on that jump (cases 62 and 88).
     collapse: bool,
     /// The error and the command line that reruns the case.
     line: String,
