@@ -457,7 +457,7 @@ mod tests {
     /// `StationLoads::mixed`: an arc a share φ on one film and 1 − φ on the
     /// other carries the share-weighted loads and friction (they are per
     /// unit length), and shows the thinner film and the higher peak of the
-    /// two; φ = 0 and φ = 1 give either film back.
+    /// two; φ = 0 and φ = 1 give either film back exactly.
     #[test]
     fn a_mixed_station_weighs_loads_by_share_and_keeps_the_extremes() {
         let open = StationLoads {
@@ -501,13 +501,7 @@ mod tests {
         assert_eq!(m.h_min_m, 0.0);
         assert_eq!(m.h_contact_min_m, -6.3e-7);
         assert_eq!(m.film.p_max_pa, 3.0e8);
-        assert_eq!(
-            StationLoads::mixed(&open, &collapsed, 0.0).w_hydro,
-            open.w_hydro
-        );
-        assert_eq!(
-            StationLoads::mixed(&open, &collapsed, 1.0).w_asperity,
-            collapsed.w_asperity
-        );
+        assert_eq!(StationLoads::mixed(&open, &collapsed, 0.0), open);
+        assert_eq!(StationLoads::mixed(&open, &collapsed, 1.0), collapsed);
     }
 }

@@ -34,7 +34,6 @@ const FOLD_WIDTH: f64 = 0.25;
 /// iterate's smallest clearance c and ring clearance h (m), its balance
 /// residual r and the residual's scale (N), and its stations' loads with
 /// their friction.
-#[derive(Clone)]
 struct FoldEnd {
     c: f64,
     h: f64,
@@ -444,25 +443,16 @@ impl FlexibleRing {
     /// friction, as an end of a fold (see `mix_across_fold`): at smallest
     /// clearance `c` (m), ring clearance `h` (m), residual `r` and its
     /// scale (N).
-    fn fold_end(&self, c: f64, h: f64, r: f64, scale: f64) -> FoldEnd {
-        let mut loads = self.work.loads.clone();
-        for (j, l) in loads.iter_mut().enumerate() {
-            if self.work.rep[j] == j {
-                self.stations[j].friction(&self.work.states[j], l);
-            }
-        }
-        for j in 0..loads.len() {
-            let r = self.work.rep[j];
-            if r != j {
-                loads[j] = loads[r];
-            }
-        }
+    fn fold_end(&mut self, c: f64, h: f64, r: f64, scale: f64) -> FoldEnd {
+        // The friction is not part of the balance: filling it in here
+        // changes no iterate.
+        self.station_frictions();
         FoldEnd {
             c,
             h,
             r,
             scale,
-            loads,
+            loads: self.work.loads.clone(),
         }
     }
 
