@@ -123,6 +123,16 @@ pub fn ring_model(p: &Params) -> Result<RingModel, SolveError> {
     RingModel::new(geom, Closure::Gapped, p.numerics.nodes_theta).map_err(SolveError::Ring)
 }
 
+/// Where a step started, kept for its retries: the ring's modal state, its
+/// clearance history, the mass-conserving films' fractions and the
+/// elastic films' deflection histories.
+struct StepStart {
+    state: ModalState,
+    history: History,
+    films: Vec<Vec<f64>>,
+    deformation: Vec<DeformationRate>,
+}
+
 /// The flexible ring's state between steps.
 pub struct FlexibleRing {
     /// A rigid ring (no deflection) in an out-of-round bore.
@@ -393,31 +403,30 @@ impl FlexibleRing {
             Err(e) => return Err(e),
         };
         let mut met_jump = matches!(first, SolveError::LoadJump { .. });
-        // The mass-conserving films' state at the start of the step: a
-        // failed step commits nothing, so it is still theirs (kept only
-        // now, off the path of a step that passes first time).
-        let start_films: Vec<Vec<f64>> = self
-            .stations
-            .iter()
-            .filter_map(|s| s.committed_film_fraction().map(<[f64]>::to_vec))
-            .collect();
-        // And the elastic films' deflection history.
-        let start_deformation: Vec<_> = self
-            .stations
-            .iter()
-            .map(|s| s.committed_deformation().clone())
-            .collect();
+        let start = StepStart {
+            state: start_state,
+            history: start_history,
+            // The mass-conserving films' state at the start of the step: a
+            // failed step commits nothing, so it is still theirs (kept only
+            // now, off the path of a step that passes first time).
+            films: self
+                .stations
+                .iter()
+                .filter_map(|s| s.committed_film_fraction().map(<[f64]>::to_vec))
+                .collect(),
+            // And the elastic films' deflection history.
+            deformation: self
+                .stations
+                .iter()
+                .map(|s| s.committed_deformation().clone())
+                .collect(),
+        };
         // The first step has no previous one: its sub-steps hold its state.
         let (prev_ctx, prev_bc) = self.last_step.unwrap_or((*ctx, *bc));
         let mut last_err = first;
         let mut parts = 2;
         while parts <= MAX_SUBSTEPS {
-            self.restore_step_start(
-                &start_state,
-                &start_films,
-                &start_deformation,
-                start_history,
-            );
+            self.restore_step_start(&start);
             let mut iterations = 0;
             let mut outcome = Ok(());
             for k in 1..=parts {
@@ -446,21 +455,14 @@ impl FlexibleRing {
             parts *= 2;
         }
         if met_jump {
-            self.restore_step_start(
-                &start_state,
-                &start_films,
-                &start_deformation,
-                start_history,
-            );
-            self.jump_accept = LOAD_JUMP_ACCEPT;
-            let outcome = self.step_once(ctx, bc, frame);
-            self.jump_accept = JUMP_TOL;
-            match outcome {
-                Ok(()) => {
-                    frame.substeps = 1;
-                    self.last_step = Some((*ctx, *bc));
-                    return Ok(());
-                }
+            match self.retry_whole_step(
+                &start,
+                |r, on| r.jump_accept = if on { LOAD_JUMP_ACCEPT } else { JUMP_TOL },
+                ctx,
+                bc,
+                frame,
+            ) {
+                Ok(()) => return Ok(()),
                 Err(e) if e.may_pass_with_smaller_steps() => last_err = e,
                 Err(e) => return Err(e),
             }
@@ -476,52 +478,50 @@ impl FlexibleRing {
                 SolveError::LoadCapacity { .. } | SolveError::Coupling { .. }
             )
         {
-            self.restore_step_start(
-                &start_state,
-                &start_films,
-                &start_deformation,
-                start_history,
-            );
-            self.fold_mix = true;
-            let outcome = self.step_once(ctx, bc, frame);
-            self.fold_mix = false;
-            match outcome {
-                Ok(()) => {
-                    frame.substeps = 1;
-                    self.last_step = Some((*ctx, *bc));
-                    return Ok(());
-                }
+            match self.retry_whole_step(&start, |r, on| r.fold_mix = on, ctx, bc, frame) {
+                Ok(()) => return Ok(()),
                 Err(e) if e.may_pass_with_smaller_steps() => last_err = e,
                 Err(e) => return Err(e),
             }
         }
-        self.restore_step_start(
-            &start_state,
-            &start_films,
-            &start_deformation,
-            start_history,
-        );
+        self.restore_step_start(&start);
         Err(last_err)
+    }
+
+    /// The whole step once more from its start, with a last try's setting
+    /// switched on by `set(self, true)` for it and off again after; on
+    /// success the step is recorded as taken whole.
+    fn retry_whole_step(
+        &mut self,
+        start: &StepStart,
+        set: fn(&mut Self, bool),
+        ctx: &StepContext,
+        bc: &Boundary,
+        frame: &mut Frame,
+    ) -> Result<(), SolveError> {
+        self.restore_step_start(start);
+        set(self, true);
+        let outcome = self.step_once(ctx, bc, frame);
+        set(self, false);
+        if outcome.is_ok() {
+            frame.substeps = 1;
+            self.last_step = Some((*ctx, *bc));
+        }
+        outcome
     }
 
     /// Puts the ring, its clearance history, the mass-conserving films and
     /// the elastic films' deflection histories back where they stood at the
     /// start of the step (for a retry, or after a step that failed).
-    fn restore_step_start(
-        &mut self,
-        state: &ModalState,
-        films: &[Vec<f64>],
-        deformation: &[DeformationRate],
-        history: History,
-    ) {
-        self.state.clone_from(state);
-        for (s, theta) in self.stations.iter_mut().zip(films) {
+    fn restore_step_start(&mut self, start: &StepStart) {
+        self.state.clone_from(&start.state);
+        for (s, theta) in self.stations.iter_mut().zip(&start.films) {
             s.set_committed_film_fraction(theta);
         }
-        for (s, d) in self.stations.iter_mut().zip(deformation) {
+        for (s, d) in self.stations.iter_mut().zip(&start.deformation) {
             s.set_committed_deformation(d);
         }
-        self.history = history;
+        self.history = start.history;
     }
 
     /// The engine state a fraction `t` of the way from the previous step to

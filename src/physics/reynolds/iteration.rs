@@ -169,7 +169,12 @@ impl ReynoldsSolver {
                     self.coupled_sensitivity(prob, c)
                 };
                 self.compute_film_fraction(prob, &c.h, p_c);
-                c.keep_solution(&self.p, elastic::min_film(prob.h_m), summary.load_n_per_m);
+                c.keep_solution(
+                    &self.p,
+                    elastic::min_film(prob.h_m),
+                    summary.load_n_per_m,
+                    &self.wgt,
+                );
             }
         }
         Ok(summary)

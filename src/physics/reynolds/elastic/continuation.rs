@@ -172,13 +172,14 @@ impl ReynoldsSolver {
         let c_given = min_film(prob.h_m);
         let mut steps = 0;
         c.blend = 1.0;
+        c.whole_load = false;
         let mut started = false;
         if let Some(c_prev) = c.sol_c.filter(|_| c.sol_w > 0.0) {
             self.p.copy_from_slice(&c.sol_p);
             c.shift = c_prev - c_given;
             c.has_film = false;
             started = self
-                .newton_at_load(prob, c, p_c, scale, c.sol_w, &mut steps)
+                .newton_at_load(prob, c, p_c, scale, c.kept_load(), &mut steps)
                 .is_ok();
         }
         if !started {
@@ -245,7 +246,7 @@ impl ReynoldsSolver {
         self.compute_film_fraction(prob, &h, p_c);
         c.h = h;
         c.dh_dc.iter_mut().for_each(|v| *v = 1.0);
-        c.keep_solution(&self.p, clearance, summary.load_n_per_m);
+        c.keep_solution(&self.p, clearance, summary.load_n_per_m, &self.wgt);
         Ok((summary, clearance))
     }
 
@@ -291,10 +292,8 @@ impl ReynoldsSolver {
             };
             c.shift = shift;
             c.blend = 1.0;
-            if self
-                .newton_at_load(prob, c, p_c, scale, film.load_n_per_m, steps)
-                .is_ok()
-            {
+            let w = c.prescribed_load(film.load_n_per_m, &self.wgt);
+            if self.newton_at_load(prob, c, p_c, scale, w, steps).is_ok() {
                 return Ok(());
             }
         }
@@ -364,19 +363,29 @@ impl ReynoldsSolver {
                     dsqueeze_dshift_1_s: self.deformation_rate_1_s(),
                     ..*prob
                 };
+                // The path holds the whole load w_h + w_a: the trial
+                // clearance falls monotonically with it also where the
+                // asperities carry most of it (the hydrodynamic load
+                // alone may then fall as the bodies approach, and no
+                // hydrodynamic load reached the clearance).
+                c.whole_load = true;
                 let mut started = false;
                 if let Some(c_prev) = c.sol_c.filter(|_| c.sol_w > 0.0) {
                     self.p.copy_from_slice(&c.sol_p);
                     c.shift = c_prev - c_given;
                     c.has_film = false;
                     started = self
-                        .newton_at_load(&path, c, p_c, scale, c.sol_w, &mut steps)
+                        .newton_at_load(&path, c, p_c, scale, c.kept_load(), &mut steps)
                         .is_ok();
                 }
-                if !started {
-                    self.cold_start(&path, c, p_c, scale, &mut steps)?;
+                let reached = if started {
+                    Ok(())
+                } else {
+                    self.cold_start(&path, c, p_c, scale, &mut steps)
                 }
-                self.load_continuation(&path, c, p_c, scale, &mut steps)?;
+                .and_then(|()| self.load_continuation(&path, c, p_c, scale, &mut steps));
+                c.whole_load = false;
+                reached?;
                 self.newton_dense(
                     prob,
                     c,
@@ -417,7 +426,7 @@ impl ReynoldsSolver {
         let h = std::mem::take(&mut c.h);
         self.compute_film_fraction(prob, &h, p_c);
         c.h = h;
-        c.keep_solution(&self.p, c_given, summary.load_n_per_m);
+        c.keep_solution(&self.p, c_given, summary.load_n_per_m, &self.wgt);
         Ok(summary)
     }
 }

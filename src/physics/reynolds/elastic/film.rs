@@ -65,20 +65,84 @@ impl Coupling {
             sol_p: vec![0.0; n],
             sol_c: None,
             sol_w: 0.0,
+            sol_wa: 0.0,
+            whole_load: false,
         }
     }
 
-    /// Keeps the solution just found (pressure `p`, clearance, load) for the
+    /// w_a = ∫ p_a(h_c) dx (N/m), the asperity load of the current contact
+    /// film, with the trapezoid weights `wgt` (m); 0 without asperities.
+    pub(super) fn asperity_load(&self, wgt: &[f64]) -> f64 {
+        let Some(asp) = self.film.asperity().copied() else {
+            return 0.0;
+        };
+        self.hc
+            .iter()
+            .zip(wgt)
+            .map(|(&hc, &w)| w * asp.at(hc).pressure_pa)
+            .sum()
+    }
+
+    /// The whole load's row of a load-prescribed Newton system at the
+    /// current film (after `film_jacobian` and `film_shift`): into `row`,
+    /// ∂(w_h + w_a)/∂p_j = wgt_j + Σᵢ wgtᵢ (dp_a/dh_c)ᵢ (dh_c/dp)ᵢⱼ, and
+    /// returned, ∂w_a/∂c' = Σᵢ wgtᵢ (dp_a/dh_c)ᵢ xᵢ (x = dh_c/dc' at fixed
+    /// pressure). Without asperities the row is the weights and the
+    /// corner 0: the hydrodynamic load's.
+    pub(super) fn whole_load_row(&self, wgt: &[f64], row: &mut [f64]) -> f64 {
+        let n = self.film.len();
+        row[..n].copy_from_slice(&wgt[..n]);
+        let Some(asp) = self.film.asperity().copied() else {
+            return 0.0;
+        };
+        let mut corner = 0.0;
+        for i in 0..n {
+            let ws = wgt[i] * asp.at(self.hc[i]).dpressure_dh;
+            if ws == 0.0 {
+                continue;
+            }
+            corner += ws * self.xs[i];
+            let h = &self.hmat[i * n..(i + 1) * n];
+            for (r, &hij) in row[..n].iter_mut().zip(h) {
+                *r += ws * hij;
+            }
+        }
+        corner
+    }
+
+    /// The load a load-prescribed solve holds at the current state with
+    /// hydrodynamic load `w_h` (N/m): w_h, or w_h + w_a with `whole_load`.
+    pub(super) fn prescribed_load(&self, w_h: f64, wgt: &[f64]) -> f64 {
+        if self.whole_load {
+            w_h + self.asperity_load(wgt)
+        } else {
+            w_h
+        }
+    }
+
+    /// Keeps the solution just found (pressure `p`, clearance, hydrodynamic
+    /// load, and the asperity load of the current contact film) for the
     /// warm start of a later load continuation.
     pub(in crate::physics::reynolds) fn keep_solution(
         &mut self,
         p: &[f64],
         clearance_m: f64,
         load_n_per_m: f64,
+        wgt: &[f64],
     ) {
         self.sol_p.copy_from_slice(p);
         self.sol_c = Some(clearance_m);
         self.sol_w = load_n_per_m;
+        self.sol_wa = self.asperity_load(wgt);
+    }
+
+    /// The kept solution's load as a load-prescribed solve holds it.
+    pub(super) fn kept_load(&self) -> f64 {
+        if self.whole_load {
+            self.sol_w + self.sol_wa
+        } else {
+            self.sol_w
+        }
     }
 
     pub(in crate::physics::reynolds) fn reset(&mut self) {

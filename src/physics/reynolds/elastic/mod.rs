@@ -302,6 +302,12 @@ pub(super) struct Coupling {
     sol_p: Vec<f64>,
     sol_c: Option<f64>,
     sol_w: f64,
+    /// The asperity load ∫ p_a(h_c) dx of that solution (N/m).
+    sol_wa: f64,
+    /// Whether a load-prescribed solve prescribes the whole load
+    /// ∫ (p + p_a(h_c)) dx (`Mode::Load` then holds it) instead of the
+    /// hydrodynamic ∫ p dx alone.
+    whole_load: bool,
 }
 
 /// The Reynolds film's floor as a fraction of σ: the film equation sees
@@ -325,7 +331,9 @@ pub(super) fn floored(hc: f64, hf: f64) -> (f64, f64) {
 }
 
 /// What a dense Newton solve holds fixed: the clearance (the problem as
-/// given), or the load, with the clearance an unknown (`Coupling::shift`).
+/// given), or the load, with the clearance an unknown (`Coupling::shift`):
+/// the hydrodynamic load ∫ p dx, or with `Coupling::whole_load` the
+/// hydrodynamic and asperity load together.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) enum Mode {
     Clearance,

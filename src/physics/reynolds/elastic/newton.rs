@@ -65,7 +65,7 @@ impl ReynoldsSolver {
         }
         if let Mode::Load(w) = mode {
             let width = self.x[self.n - 1] - self.x[0];
-            let e = (self.integrate(&self.p) - w) / width;
+            let e = (c.prescribed_load(self.integrate(&self.p), &self.wgt) - w) / width;
             theta += e * e;
         }
         (0.5 * theta).is_finite().then_some(0.5 * theta)
@@ -249,7 +249,8 @@ impl ReynoldsSolver {
             if let Mode::Load(w) = mode {
                 // Clearance column ∂F/∂c' = B x + V ρ ∂(∂h/∂t)/∂c, x = dh/dc'
                 // at fixed pressure (row m of the transposed matrix); load
-                // row ∫ dp dx (its column m).
+                // row ∫ dp dx (its column m), with the asperity load's
+                // change through the film where the whole load is held.
                 let x = &c.xs;
                 for (fi, &i) in c.free.iter().enumerate() {
                     mat[fi * mb + m] = c.bl[i] * x[i - 1]
@@ -257,13 +258,21 @@ impl ReynoldsSolver {
                         + c.br[i] * x[i + 1]
                         + self.wgt[i] * self.rho[i] * (squeeze_slope - a_def);
                 }
+                let mut lr = std::mem::take(&mut c.work);
+                lr.resize(n, 0.0);
+                if c.whole_load {
+                    mat[m * mb + m] = c.whole_load_row(&self.wgt, &mut lr);
+                } else {
+                    lr.copy_from_slice(&self.wgt);
+                }
                 for (fj, &j) in c.free.iter().enumerate() {
-                    mat[m * mb + fj] = self.wgt[j];
+                    mat[m * mb + fj] = lr[j];
                 }
-                let mut r = w - self.integrate(&self.p);
+                let mut r = w - c.prescribed_load(self.integrate(&self.p), &self.wgt);
                 for &j in &moved {
-                    r -= self.wgt[j] * c.dp[j];
+                    r -= lr[j] * c.dp[j];
                 }
+                c.work = lr;
                 rhs[m] = r;
             }
             c.lu.a = mat;
