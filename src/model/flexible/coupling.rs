@@ -22,13 +22,16 @@ struct StepStart {
 }
 
 /// Steps of the search for a fold's lower end (`mix_across_fold`): ×4
-/// from 1e−6 of the clearance, to 1.6 %.
-const FOLD_SEARCH: i32 = 8;
+/// from 1e−6 of the clearance, to 26 % (and no further than
+/// [`FOLD_WIDTH`] below the bracket).
+const FOLD_SEARCH: i32 = 10;
 
 /// Largest distance of a fold's ends from the bracket, in σ (the composite
-/// roughness): a quarter, well inside the asperities' reach, so that the
-/// films that do not jump are the same at both ends.
-const FOLD_WIDTH: f64 = 0.25;
+/// roughness): a half, inside the asperities' reach, so that the films
+/// that do not jump differ little between the ends (the balance then
+/// interpolates between two nearby states of theirs). A quarter missed
+/// the lower end of case 15's fold at 18°, 0.48 σ below the bracket.
+const FOLD_WIDTH: f64 = 0.5;
 
 /// One end of a fold of the ring's film load (`mix_across_fold`): a solved
 /// iterate's smallest clearance c and ring clearance h (m), its balance
@@ -136,6 +139,10 @@ impl FlexibleRing {
         // or the residuals (formatted only should the step fail).
         let mut last_film_failure: Option<String> = None;
         let mut last_residuals = (f64::NAN, f64::NAN, f64::NAN);
+        // The last iterate, if it was solved and settled with its balance
+        // within the coupling tolerance and the iterates no longer moving
+        // (for the last try of a rigid ring's step, below).
+        let mut stalled: Option<f64> = None;
         // Whether the bracket ever collapsed onto a film with no finite
         // pressure: the root lies where the film has none (the load
         // capacity), also if later iterates (a shape still moving) wander.
@@ -161,6 +168,7 @@ impl FlexibleRing {
                     // open the film) and try again.
                     damp = (0.5 * damp).max(1.0 / 64.0);
                     last_film_failure = Some(e.to_string());
+                    stalled = None;
                     if lagged {
                         // A lagged rheology update may fail where the
                         // converged one would not: converge it from now on.
@@ -177,6 +185,14 @@ impl FlexibleRing {
                             bracket.0 = Some(c_fail);
                         }
                         capacity_seen |= bracket_collapsed(bracket);
+                        // A rigid ring's bracket closed to round-off (or
+                        // crossed) by a film failure: as below, no later
+                        // iterate can do better.
+                        if self.rigid
+                            && matches!(bracket, (Some(lo), Some(hi)) if hi - lo <= 1e-9 * hi)
+                        {
+                            break;
+                        }
                         match bracket {
                             (Some(lo), Some(hi)) if lo < hi => {
                                 h = (lo * hi).sqrt() - offset;
@@ -321,19 +337,46 @@ impl FlexibleRing {
                 prev_r = r_rel;
             }
             last_residuals = (r.abs() / scale, dl_rel, du_rel);
+            stalled = (settled
+                && r.abs() <= COUPLING_TOL * scale
+                && dl_rel < COUPLING_TOL
+                && du_rel < COUPLING_TOL)
+                .then_some(h);
             let coupled = balanced && du_rel < COUPLING_TOL && dl_rel < COUPLING_TOL;
             if coupled && settled {
                 converged = true;
+                break;
+            }
+            // A rigid ring's bracket shrunk to round-off with the load
+            // still jumping across it by more than it may: no later iterate
+            // lies outside it, so none can do better. The try ends here
+            // (the caller steps down, or mixes across the fold) instead of
+            // spending the rest of its iterations inside the bracket.
+            if self.rigid
+                && settled
+                && !balanced
+                && matches!(bracket, (Some(lo), Some(hi)) if hi - lo <= 1e-9 * hi)
+            {
                 break;
             }
             // Coupled but the lagged rheology still moving: converge it at
             // the next evaluation instead of one update per iteration.
             full_rheology |= coupled;
             prev_total = total;
+            // A rigid ring's step inside a bracket (Newton's, or its
+            // bisection) is taken whole: the relaxation that calms the
+            // flexible ring's joint iteration only slowed the bisection
+            // across a jump of the load to a sixteenth of the bracket per
+            // iteration, and the bracket needed 150 iterations to close.
+            let bracketed = matches!(bracket, (Some(_), Some(_)));
+            let mut alpha: f64 = if self.rigid && bracketed {
+                damp
+            } else {
+                damp * relax
+            };
             // Under-relax when the update would close any station's film by
             // more than 5× in one iteration (a violent first step, say).
             let ubar_cur = ubar;
-            let mut alpha: f64 = damp * relax;
             for j in 0..n {
                 let c_now = h - (self.work.u[j] - ubar_cur) + self.bore_gap[j] + self.approach_m;
                 let c_next =
@@ -351,8 +394,17 @@ impl FlexibleRing {
         // balanced by mixing the films on either side (0: not so).
         let mut fold_jump = 0.0;
         if !converged {
+            // On a rigid ring's last try, a balance that has stalled within
+            // the coupling tolerance (campaign case 106 in its second cycle:
+            // 1.2e−5 of the load left against the 1e−5 sought, with the
+            // asperities carrying 98 % of the tightest station's load, whose
+            // steep contact law leaves the films' load a little noise) is
+            // accepted at its last solved iterate, as the flexible ring's
+            // coupling would be.
             let mixed = if self.fold_mix {
-                self.mix_across_fold(ctx, bc, &rates, dudot_du, applied, bracket, fold_ends)
+                stalled.map(|h_last| (h_last, 0.0)).or_else(|| {
+                    self.mix_across_fold(ctx, bc, &rates, dudot_du, applied, bracket, fold_ends)
+                })
             } else {
                 None
             };
