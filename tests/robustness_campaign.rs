@@ -13,16 +13,17 @@
 //!   `cargo test`): cases 0–14, each preset with each model once, on three
 //!   cycles; every one must run to the end.
 //! - `full_campaign_runs_every_case_to_the_end_but_the_film_collapses`
-//!   (`-- --ignored`, a step of `.ci/run`): cases 15–114. Measured: 96 of
-//!   100 run to the end (about 62 min of CPU in all at stop 33, 33 of them
-//!   in the 4 that stop; the longest, case 62, 837 s). The other 4 stop where a high spot's film collapses onto its asperities
+//!   (`-- --ignored`, a step of `.ci/run`): cases 15–114. Measured: 98 of
+//!   100 run to the end (about 33 min of CPU in all at stop 34; the
+//!   longest, case 106, about 8 min). The other 2 stop where a high spot's
+//!   film collapses onto its asperities
 //!   (docs/validation.md §3): the station's load jumps between two films
 //!   a nanometre of clearance apart, an EHL film held open by the
 //!   deflection and a film collapsed into full contact, and no clearance
 //!   balances the ring. Every failure must be that stop, reported as the
 //!   load capacity at a crank angle (with the share left unbalanced, or no
 //!   finite film below), or as the ring–film coupling not converging
-//!   there, and there may be at most 4: any other error, or a fifth, fails
+//!   there, and there may be at most 3: any other error, or a fourth, fails
 //!   the test.
 //!   `RINGLAB_CAMPAIGN_CASES` and `RINGLAB_CAMPAIGN_SEED` change the count
 //!   and the seed (the bound on collapses then scales with the count).
@@ -46,7 +47,7 @@ struct Failure {
     /// no finite film below the last iterate (the rigid ring of case 15
     /// since stop 33: past the folds it now crosses, the tightest station's
     /// film solve fails below the collapsed film), or the ring–film
-    /// coupling not converging on that jump (cases 62 and 88).
+    /// coupling not converging on that jump (case 88; case 62 until stop 34).
     collapse: bool,
     /// The error and the command line that reruns the case.
     line: String,
@@ -131,7 +132,7 @@ fn every_preset_and_model_runs_on_a_random_distorted_engine() {
 }
 
 #[test]
-#[ignore = "the full campaign (100 cases, about 35 minutes on two cores): a step of .ci/run"]
+#[ignore = "the full campaign (100 cases, about 20 minutes on two cores): a step of .ci/run"]
 fn full_campaign_runs_every_case_to_the_end_but_the_film_collapses() {
     let n: usize = std::env::var("RINGLAB_CAMPAIGN_CASES")
         .ok()
@@ -148,8 +149,10 @@ fn full_campaign_runs_every_case_to_the_end_but_the_film_collapses() {
     }
     let (collapses, others): (Vec<&Failure>, Vec<&Failure>) =
         failures.iter().partition(|f| f.collapse);
-    // Measured on seed 2026: 4 of 100 (cases 15, 62, 88, 106).
-    let allowed = (4 * n).div_ceil(100);
+    // Measured on seed 2026: 2 of 100 (cases 15 and 88; 4 until stop 34).
+    // The bound is the last full campaign's count (3: case 106 too, before
+    // a last try accepted its stalled balance).
+    let allowed = (3 * n).div_ceil(100);
     println!(
         "{} of {n} cases ran to the end; {} stopped where the film collapses (at most {allowed} allowed), {} otherwise",
         n - failures.len(),
