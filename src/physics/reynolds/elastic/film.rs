@@ -680,4 +680,106 @@ mod tests {
         assert!(c.film_jacobian(&prob, &p) && c.film_shift());
         assert_eq!(c.xs, first);
     }
+
+    /// The whole load's row of the load-prescribed Newton system
+    /// (`whole_load_row`): ∂(w_h + w_a)/∂p_j and ∂w_a/∂c' against central
+    /// differences of w_h + w_a over the implicit film (`film_at`, the
+    /// asperity pressure at the film it deflects). A film in mixed
+    /// lubrication, λ ≈ 0.6 at the middle, so that the asperities carry a
+    /// real share (3.6 kN/m, its term 30 % of the row) and deflect the
+    /// surfaces. Tolerance 10⁻⁵ of the row's largest asperity term (and of
+    /// the corner): the differences' O(ε²) error with ε = 10⁻⁴ of the
+    /// pressure is about 10⁻⁸, and here every contact node is in the
+    /// implicit asperity block (`film_jacobian` treats those below
+    /// `ASPERITY_BLOCK_MIN` explicitly); measured agreement 10⁻⁹.
+    #[test]
+    fn the_whole_load_row_is_the_derivative_of_the_whole_load() {
+        let n = 41;
+        let b = 1.15e-3;
+        let e = 1.115e11;
+        let x: Vec<f64> = (0..n)
+            .map(|i| -0.5 * b + b * i as f64 / (n - 1) as f64)
+            .collect();
+        let mut wgt = vec![0.0; n];
+        for i in 0..n - 1 {
+            let d = x[i + 1] - x[i];
+            wgt[i] += 0.5 * d;
+            wgt[i + 1] += 0.5 * d;
+        }
+        let asp = AsperityModel {
+            sigma_m: 0.4e-6,
+            xi_kappa_sigma: 0.04,
+            sigma_over_kappa: 0.0854,
+            composite_modulus_pa: e,
+            functions: GtFunctions::Polynomial,
+        }
+        .prepared();
+        let mut c = Coupling::new(ElasticFilm::new(&x, n / 2, e, Some(asp)));
+        c.blend = 1.0;
+        let pa = 101_325.0;
+        let rheology = Lubricant::seed_table1().at_temperature(383.15);
+        let hm: Vec<f64> = x
+            .iter()
+            .map(|&v| 0.25e-6 + 8e-6 * (2.0 * v / b).powi(2))
+            .collect();
+        let prob = FilmProblem {
+            h_m: &hm,
+            squeeze_m_s: 0.0,
+            dsqueeze_dshift_1_s: 0.0,
+            sliding_m_s: 1.0,
+            p_top_pa: pa,
+            p_bot_pa: pa,
+            p_cav_pa: pa,
+            rheology,
+            piezo: false,
+            rheology_iterations: 0,
+        };
+        let p: Vec<f64> = x
+            .iter()
+            .map(|&v| pa + 5e6 * (1.0 - (2.0 * v / b).powi(2)).max(0.0))
+            .collect();
+        let whole = |c: &mut Coupling, pr: &FilmProblem<'_>, p: &[f64]| -> f64 {
+            assert!(c.film_at(pr, p));
+            let w_h: f64 = p.iter().zip(&wgt).map(|(&v, &w)| w * v).sum();
+            w_h + c.asperity_load(&wgt)
+        };
+        whole(&mut c, &prob, &p);
+        assert!(c.asperity_load(&wgt) > 1e3, "the asperities carry load");
+        assert!(c.film_jacobian(&prob, &p) && c.film_shift());
+        let mut row = vec![0.0; n];
+        let corner = c.whole_load_row(&wgt, &mut row);
+        let scale = row
+            .iter()
+            .zip(&wgt)
+            .map(|(r, w)| (r - w).abs())
+            .fold(0.0, f64::max);
+        assert!(
+            scale > 0.2 * wgt[n / 2],
+            "the asperity term is not negligible"
+        );
+        for j in (n / 2 - 8..=n / 2 + 8).step_by(4) {
+            let dp = 1e-4 * (p[j] - pa);
+            let (mut up, mut dn) = (p.clone(), p.clone());
+            up[j] += dp;
+            dn[j] -= dp;
+            let fd = (whole(&mut c, &prob, &up) - whole(&mut c, &prob, &dn)) / (2.0 * dp);
+            assert!(
+                (fd - row[j]).abs() <= 1e-5 * scale,
+                "node {j}: row {} against {fd} (scale {scale})",
+                row[j]
+            );
+        }
+        // ∂w_a/∂c' at fixed pressure: the undeformed film shifted.
+        let eps = 1e-10;
+        let shifted = |d: f64| hm.iter().map(|&h| h + d).collect::<Vec<f64>>();
+        let (hp, hn) = (shifted(eps), shifted(-eps));
+        let w_up = whole(&mut c, &FilmProblem { h_m: &hp, ..prob }, &p);
+        let w_dn = whole(&mut c, &FilmProblem { h_m: &hn, ..prob }, &p);
+        let fd = (w_up - w_dn) / (2.0 * eps);
+        assert!(corner < 0.0, "the asperities unload as the clearance opens");
+        assert!(
+            (fd - corner).abs() <= 1e-5 * corner.abs(),
+            "corner {corner} against {fd}"
+        );
+    }
 }
