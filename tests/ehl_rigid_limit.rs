@@ -6,7 +6,7 @@
 //! `reynolds_closed_forms`, `reynolds_cavitation` and `reynolds_grid`.
 
 use ringlab::physics::asperity::{AsperityModel, GtFunctions};
-use ringlab::physics::conjunction::{BoundaryFriction, Conjunction, StationLoads, StationState};
+use ringlab::physics::conjunction::{Conjunction, FrictionLaw, StationLoads, StationState};
 use ringlab::physics::face_profile::FaceProfile;
 use ringlab::physics::lubricant::Lubricant;
 
@@ -27,9 +27,10 @@ fn conj() -> Conjunction {
             composite_modulus_pa: AsperityModel::composite_modulus(203e9, 0.3, 203e9, 0.3),
             functions: GtFunctions::Polynomial,
         },
-        BoundaryFriction {
+        FrictionLaw {
             eyring_stress_pa: 2e6,
             asperity_shear: 0.17,
+            shear: ringlab::physics::shear::ShearLaw::Newtonian,
         },
     )
 }

@@ -8,7 +8,7 @@
 //! Newton), piezo-viscous, with asperity contact.
 
 use ringlab::physics::asperity::{AsperityModel, GtFunctions};
-use ringlab::physics::conjunction::{BoundaryFriction, Conjunction, StationState};
+use ringlab::physics::conjunction::{Conjunction, FrictionLaw, StationState};
 use ringlab::physics::face_profile::FaceProfile;
 use ringlab::physics::lubricant::Lubricant;
 
@@ -30,9 +30,10 @@ fn conj() -> Conjunction {
             composite_modulus_pa: e,
             functions: GtFunctions::Polynomial,
         },
-        BoundaryFriction {
+        FrictionLaw {
             eyring_stress_pa: 2e6,
             asperity_shear: 0.17,
+            shear: ringlab::physics::shear::ShearLaw::Newtonian,
         },
     )
     .with_elastic_modulus(Some(e))

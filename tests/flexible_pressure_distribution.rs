@@ -85,7 +85,7 @@ fn carried_fraction(p: &Params, order: u32, rigid: bool) -> (f64, f64) {
         p.ring.face_width_m,
         &p.ring.profile,
         p.asperity_model(),
-        p.boundary,
+        p.friction,
     );
     let steady = conj
         .loads(&StationState {

@@ -7,7 +7,7 @@
 //! step of a history with rupture and reformation.
 
 use ringlab::physics::asperity::{AsperityModel, GtFunctions};
-use ringlab::physics::conjunction::{BoundaryFriction, Conjunction, StationState};
+use ringlab::physics::conjunction::{Conjunction, FrictionLaw, StationState};
 use ringlab::physics::face_profile::FaceProfile;
 use ringlab::physics::lubricant::{Lubricant, RheologyAt};
 
@@ -34,9 +34,10 @@ fn conj(mass_conserving: bool) -> Conjunction {
             composite_modulus_pa: steel(),
             functions: GtFunctions::Polynomial,
         },
-        BoundaryFriction {
+        FrictionLaw {
             eyring_stress_pa: 2e6,
             asperity_shear: 0.17,
+            shear: ringlab::physics::shear::ShearLaw::Newtonian,
         },
     )
     .with_mass_conserving(mass_conserving, None)

@@ -4,7 +4,7 @@
 //! lagged (one-update) solve approaches the converged one.
 
 use ringlab::physics::asperity::{AsperityModel, GtFunctions};
-use ringlab::physics::conjunction::{BoundaryFriction, Conjunction, StationState};
+use ringlab::physics::conjunction::{Conjunction, FrictionLaw, StationState};
 use ringlab::physics::face_profile::FaceProfile;
 use ringlab::physics::lubricant::Lubricant;
 
@@ -25,9 +25,10 @@ fn conj() -> Conjunction {
             composite_modulus_pa: AsperityModel::composite_modulus(203e9, 0.3, 203e9, 0.3),
             functions: GtFunctions::Polynomial,
         },
-        BoundaryFriction {
+        FrictionLaw {
             eyring_stress_pa: 2e6,
             asperity_shear: 0.17,
+            shear: ringlab::physics::shear::ShearLaw::Newtonian,
         },
     )
 }

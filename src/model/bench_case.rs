@@ -14,7 +14,7 @@ pub fn mid_stroke_station(p: &Params) -> (Conjunction, StationState) {
         p.ring.face_width_m,
         &p.ring.profile,
         p.asperity_model(),
-        p.boundary,
+        p.friction,
     );
     let st = StationState {
         clearance_m: 1e-6,

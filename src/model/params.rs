@@ -3,7 +3,7 @@
 
 use crate::physics::asperity::{AsperityModel, GtFunctions};
 use crate::physics::bore::{elastic_pressure_change_pa, BoreDistortion};
-use crate::physics::conjunction::BoundaryFriction;
+use crate::physics::conjunction::FrictionLaw;
 use crate::physics::cylinder_pressure::{Cylinder, CylinderPressure};
 use crate::physics::face_profile::FaceProfile;
 use crate::physics::kinematics::Kinematics;
@@ -227,7 +227,7 @@ pub struct Params {
     /// (elastohydrodynamics); false: rigid surfaces.
     pub elastic_deflection: bool,
     /// Boundary friction constants.
-    pub boundary: BoundaryFriction,
+    pub friction: FrictionLaw,
     /// Chamber pressure trace.
     pub chamber_pressure: CylinderPressure,
     /// Crankcase pressure (Pa).

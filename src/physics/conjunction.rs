@@ -15,26 +15,33 @@
 //! Friction on the ring along x (seed eqs. 11–16):
 //!
 //! ```text
-//! τ   = −(h/2) ∂p/∂x + η U / h                        (viscous shear on the ring)
-//! f_v = ∫ τ φ (1 − A_e/A) dx                           (φ lubricant-filled fraction)
+//! τ   = −(h/2) ∂p/∂x + φ τ_c,  τ_c = η U / h         (viscous shear on the ring)
+//! f_v = ∫ τ (1 − A_e/A) dx                             (φ lubricant-filled fraction)
 //! f_b = sign(U) (τ0 ∫ (A_e/A) dx + ζ w_a)             (boundary friction)
 //! ```
 //!
 //! In a cavitated zone ∂p/∂x = 0 and only the filled fraction φ = h_r/h of
-//! the gap carries Couette shear.
+//! the gap carries Couette shear. With the Eyring shear law
+//! ([`ShearLaw::Eyring`], `physics::shear`) the Couette stress is
+//! τ_c = τ0 asinh(η U / (h τ0)) instead.
 
 use super::asperity::{AsperityModel, PreparedAsperity};
 use super::face_profile::FaceProfile;
 use super::lubricant::RheologyAt;
 use super::reynolds::{FilmError, FilmProblem, FilmSummary, ReynoldsSolver};
+use super::shear::ShearLaw;
 
-/// Boundary-friction constants.
+/// The friction constants: boundary friction (τ0, ζ) and the film's shear
+/// law.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct BoundaryFriction {
-    /// Eyring limiting shear stress τ0 (Pa).
+pub struct FrictionLaw {
+    /// Eyring limiting shear stress τ0 (Pa): the boundary friction's, and
+    /// the Eyring shear law's.
     pub eyring_stress_pa: f64,
     /// Asperity shear strength coefficient ζ (−).
     pub asperity_shear: f64,
+    /// The film's Couette shear law (Newtonian or Eyring).
+    pub shear: ShearLaw,
 }
 
 /// Operating state of a station for one evaluation.
@@ -139,7 +146,7 @@ pub struct Conjunction {
     /// (mean-plane separation), of which `h` is the floored Reynolds film.
     h_contact: Vec<f64>,
     asperity: PreparedAsperity,
-    boundary: BoundaryFriction,
+    friction: FrictionLaw,
     /// The node where h_s = 0 (the profile's apex on the grid).
     apex_node: usize,
 }
@@ -151,7 +158,7 @@ impl Conjunction {
         face_width_m: f64,
         profile: &FaceProfile,
         asperity: AsperityModel,
-        boundary: BoundaryFriction,
+        friction: FrictionLaw,
     ) -> Self {
         let solver = ReynoldsSolver::clustered(nodes_x, face_width_m, profile.apex_m(face_width_m));
         let h_s = profile.sample(solver.nodes_m());
@@ -164,7 +171,7 @@ impl Conjunction {
             h_contact: h.clone(),
             h,
             asperity: asperity.prepared(),
-            boundary,
+            friction,
             apex_node,
         }
     }
@@ -425,7 +432,13 @@ impl Conjunction {
             let frac = self.asperity.at(hc).area_fraction.min(1.0);
             ae += wgt * frac;
             let dpdx = self.solver.pressure_gradient_pa_m(i);
-            let tau = -0.5 * h * dpdx + phi[i] * eta[i] * st.sliding_m_s / h;
+            let couette = self.friction.shear.couette_stress_pa(
+                eta[i],
+                st.sliding_m_s,
+                h,
+                self.friction.eyring_stress_pa,
+            );
+            let tau = -0.5 * h * dpdx + phi[i] * couette;
             fv += wgt * tau * (1.0 - frac);
         }
         let sign_u = if st.sliding_m_s > 0.0 {
@@ -438,8 +451,8 @@ impl Conjunction {
         loads.contact_length_m = ae;
         loads.friction_viscous = fv;
         loads.friction_boundary = sign_u
-            * (self.boundary.eyring_stress_pa * ae
-                + self.boundary.asperity_shear * loads.w_asperity);
+            * (self.friction.eyring_stress_pa * ae
+                + self.friction.asperity_shear * loads.w_asperity);
     }
 
     /// Loads and friction at the given state.

@@ -15,3 +15,4 @@ pub mod lubricant;
 pub mod reynolds;
 pub mod ring;
 pub mod ring_tension;
+pub mod shear;

@@ -195,6 +195,8 @@ pub struct LubricantSection {
     pub thermal_expansion_1_k: f64,
     pub cavitation_pressure_bar: f64,
     pub piezo_viscous: bool,
+    /// Couette shear law: "newtonian" (seed eq. 16) or "eyring".
+    pub shear_model: String,
     /// "swift_stieber" or "mass_conserving" (Elrod–Adams / JFO).
     pub cavitation_model: String,
     /// Oil film on the liner ahead of the ring (µm), mass-conserving film
@@ -227,6 +229,7 @@ impl Default for LubricantSection {
             thermal_expansion_1_k: 6.4e-4,
             cavitation_pressure_bar: 0.0,
             piezo_viscous: true,
+            shear_model: "newtonian".into(),
             cavitation_model: "swift_stieber".into(),
             oil_supply_um: None,
             oil_supply_csv: None,

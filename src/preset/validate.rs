@@ -13,12 +13,13 @@ use crate::model::params::{
     CavitationModel, EngineParams, ModelKind, NumericsParams, OilTransport, Params, RingParams,
 };
 use crate::physics::asperity::GtFunctions;
-use crate::physics::conjunction::BoundaryFriction;
+use crate::physics::conjunction::FrictionLaw;
 use crate::physics::cylinder_pressure::{CylinderPressure, Wiebe, WiebeTarget};
 use crate::physics::face_profile::FaceProfile;
 use crate::physics::liner_temperature::LinerTemperature;
 use crate::physics::lubricant::Lubricant;
 use crate::physics::ring_tension::elastic_pressure_pa;
+use crate::physics::shear::ShearLaw;
 
 const BAR: f64 = 1e5;
 const C_TO_K: f64 = 273.15;
@@ -395,6 +396,19 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
     let sok = c.real(&keys::SURFACE_SIGMA_OVER_KAPPA, s.sigma_over_kappa)?;
     let tau0 = c.real(&keys::SURFACE_EYRING_STRESS_MPA, s.eyring_stress_mpa)? * 1e6;
     let zeta = c.real(&keys::SURFACE_ASPERITY_SHEAR, s.asperity_shear)?;
+    let shear = match c.choice(&keys::LUBRICANT_SHEAR_MODEL, &l.shear_model)? {
+        "eyring" => {
+            if tau0 <= 0.0 {
+                return Err(c.fail(
+                    &keys::SURFACE_EYRING_STRESS_MPA.path(),
+                    s.eyring_stress_mpa,
+                    "above 0 MPa with lubricant.shear_model = \"eyring\" (the Eyring shear law divides by it)",
+                ));
+            }
+            ShearLaw::Eyring
+        }
+        _ => ShearLaw::Newtonian,
+    };
     let gt = match c.choice(&keys::SURFACE_GT_FUNCTIONS, &s.gt_functions)? {
         "exact" => GtFunctions::Exact,
         _ => GtFunctions::Polynomial,
@@ -552,9 +566,10 @@ pub fn to_params_with(lp: &LoadedPreset, reader: FileReader<'_>) -> Result<Param
         sigma_over_kappa: sok,
         gt_functions: gt,
         elastic_deflection: f.surface.elastic_deflection,
-        boundary: BoundaryFriction {
+        friction: FrictionLaw {
             eyring_stress_pa: tau0,
             asperity_shear: zeta,
+            shear,
         },
         chamber_pressure: chamber,
         crankcase_pressure_pa: p_cc,

@@ -198,7 +198,7 @@ impl FlexibleRing {
             p.ring.face_width_m,
             &p.ring.profile,
             p.asperity_model(),
-            p.boundary,
+            p.friction,
         )
         .with_elastic_modulus(p.film_elastic_modulus_pa())
         .with_mass_conserving(

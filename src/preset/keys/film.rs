@@ -127,6 +127,18 @@ pub const LUBRICANT_PIEZO_VISCOUS: Key = Key {
     optional: None,
 };
 
+/// `lubricant.shear_model`.
+pub const LUBRICANT_SHEAR_MODEL: Key = Key {
+    section: "lubricant",
+    name: "shear_model",
+    label: "Shear law",
+    tooltip: "Couette shear of the film: Newtonian ηU/h (the seed's), or Eyring τ0·asinh(ηU/(hτ0)) with τ0 = surface.eyring_stress_mpa, which bounds the shear of a piezo-viscous film at high pressure.",
+    unit: "",
+    kind: Kind::Choice(&["newtonian", "eyring"]),
+    rule: Some("eyring needs surface.eyring_stress_mpa above 0"),
+    optional: None,
+};
+
 /// `lubricant.cavitation_model`.
 pub const LUBRICANT_CAVITATION_MODEL: Key = Key {
     section: "lubricant",
