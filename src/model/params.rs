@@ -226,7 +226,8 @@ pub struct Params {
     /// Local elastic deflection δ of ring face and liner in the film
     /// (elastohydrodynamics); false: rigid surfaces.
     pub elastic_deflection: bool,
-    /// Boundary friction constants.
+    /// Friction constants: boundary friction (τ0, ζ) and the film's shear
+    /// law (Newtonian or Eyring).
     pub friction: FrictionLaw,
     /// Chamber pressure trace.
     pub chamber_pressure: CylinderPressure,
