@@ -76,6 +76,13 @@ fn bracket_collapsed(bracket: (Option<f64>, Option<f64>)) -> bool {
     matches!(bracket, (Some(lo), Some(hi)) if hi - lo <= 1e-6 * hi)
 }
 
+/// Whether the bracket of the smallest clearance has shrunk to round-off,
+/// 10⁻⁹ of itself: no iterate lies outside it, so a residual still above
+/// the tolerance there is a jump of the load at the root.
+fn bracket_closed(bracket: (Option<f64>, Option<f64>)) -> bool {
+    matches!(bracket, (Some(lo), Some(hi)) if hi - lo <= 1e-9 * hi)
+}
+
 /// The global balance of an iterate (phase 4).
 struct Residual {
     /// Residual (N), outward positive.
@@ -188,9 +195,7 @@ impl FlexibleRing {
                         // A rigid ring's bracket closed to round-off (or
                         // crossed) by a film failure: as below, no later
                         // iterate can do better.
-                        if self.rigid
-                            && matches!(bracket, (Some(lo), Some(hi)) if hi - lo <= 1e-9 * hi)
-                        {
+                        if self.rigid && bracket_closed(bracket) {
                             break;
                         }
                         match bracket {
@@ -322,11 +327,9 @@ impl FlexibleRing {
             // active-set flip, a lagged rheology settling differently on
             // either side), so no clearance balances it better. Accepted
             // when the jump is below JUMP_TOL of the load.
-            if let (Some(lo), Some(hi)) = bracket {
-                if hi - lo <= 1e-9 * hi && r.abs() <= self.jump_accept * scale {
-                    balanced = true;
-                    jump = r / scale;
-                }
+            if bracket_closed(bracket) && r.abs() <= self.jump_accept * scale {
+                balanced = true;
+                jump = r / scale;
             }
             last_film_failure = None;
             if settled {
@@ -352,11 +355,7 @@ impl FlexibleRing {
             // lies outside it, so none can do better. The try ends here
             // (the caller steps down, or mixes across the fold) instead of
             // spending the rest of its iterations inside the bracket.
-            if self.rigid
-                && settled
-                && !balanced
-                && matches!(bracket, (Some(lo), Some(hi)) if hi - lo <= 1e-9 * hi)
-            {
+            if self.rigid && settled && !balanced && bracket_closed(bracket) {
                 break;
             }
             // Coupled but the lagged rheology still moving: converge it at
@@ -897,8 +896,7 @@ impl FlexibleRing {
         // load: the load capacity below; on a finer grid such runs stop
         // there.)
         let mass_conserving = self.stations.iter().any(|s| s.is_mass_conserving());
-        let jumped =
-            mass_conserving && matches!(bracket, (Some(lo), Some(hi)) if hi - lo <= 1e-9 * hi);
+        let jumped = mass_conserving && bracket_closed(bracket);
         if last_film_failure.is_none() && jumped && last_residuals.0 > self.jump_accept {
             return SolveError::LoadJump {
                 crank_deg: ctx.crank_deg,

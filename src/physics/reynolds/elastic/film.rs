@@ -607,16 +607,11 @@ mod tests {
     use crate::physics::asperity::{AsperityModel, GtFunctions};
     use crate::physics::lubricant::Lubricant;
 
-    /// `film_shift` combines the asperity block (LU and Zᵀ) of the last
-    /// `film_jacobian` with the current contact nodes; where a `film_at`
-    /// since then has moved the contact (a Newton step's line search), it
-    /// must refuse (false) rather than mix the two (an index past Zᵀ's end
-    /// panicked before), and a fresh Jacobian makes it work again, giving
-    /// x = (I − C G Q_h)⁻¹ 1 in (0, 1] (Q_h ≤ 0: as the clearance opens,
-    /// the asperity pressure falls and the surfaces spring back, so the
-    /// film opens by less than the clearance, least at the contact).
-    #[test]
-    fn the_film_shift_refuses_a_jacobian_of_other_contact_nodes() {
+    /// The tests' film: 41 nodes across a 1.15 mm steel-on-steel face, a
+    /// parabolic undeformed film 8 µm high at the edges with `clearance_m`
+    /// at the middle, rough surfaces (σ = 0.4 µm, ξκσ = 0.04); returns the
+    /// nodes, the coupling (fully blended) and the undeformed film.
+    fn mixed_film(clearance_m: f64) -> (Vec<f64>, Coupling, Vec<f64>) {
         let n = 41;
         let b = 1.15e-3;
         let e = 1.115e11;
@@ -633,24 +628,44 @@ mod tests {
         .prepared();
         let mut c = Coupling::new(ElasticFilm::new(&x, n / 2, e, Some(asp)));
         c.blend = 1.0;
-        let pa = 101_325.0;
-        let rheology = Lubricant::seed_table1().at_temperature(383.15);
-        let hm: Vec<f64> = x
+        let hm = x
             .iter()
-            .map(|&v| 0.3e-6 + 8e-6 * (2.0 * v / b).powi(2))
+            .map(|&v| clearance_m + 8e-6 * (2.0 * v / b).powi(2))
             .collect();
-        let prob = FilmProblem {
-            h_m: &hm,
+        (x, c, hm)
+    }
+
+    /// A slow, isoviscous, steady film over `hm` at ambient pressure.
+    fn ambient_problem(hm: &[f64]) -> FilmProblem<'_> {
+        let pa = 101_325.0;
+        FilmProblem {
+            h_m: hm,
             squeeze_m_s: 0.0,
             dsqueeze_dshift_1_s: 0.0,
             sliding_m_s: 1.0,
             p_top_pa: pa,
             p_bot_pa: pa,
             p_cav_pa: pa,
-            rheology,
+            rheology: Lubricant::seed_table1().at_temperature(383.15),
             piezo: false,
             rheology_iterations: 0,
-        };
+        }
+    }
+
+    /// `film_shift` combines the asperity block (LU and Zᵀ) of the last
+    /// `film_jacobian` with the current contact nodes; where a `film_at`
+    /// since then has moved the contact (a Newton step's line search), it
+    /// must refuse (false) rather than mix the two (an index past Zᵀ's end
+    /// panicked before), and a fresh Jacobian makes it work again, giving
+    /// x = (I − C G Q_h)⁻¹ 1 in (0, 1] (Q_h ≤ 0: as the clearance opens,
+    /// the asperity pressure falls and the surfaces spring back, so the
+    /// film opens by less than the clearance, least at the contact).
+    #[test]
+    fn the_film_shift_refuses_a_jacobian_of_other_contact_nodes() {
+        let (x, mut c, hm) = mixed_film(0.3e-6);
+        let (n, b) = (x.len(), 1.15e-3);
+        let prob = ambient_problem(&hm);
+        let pa = prob.p_top_pa;
         // A contact film λ < 2 at the middle nodes only.
         c.hc.copy_from_slice(&hm);
         c.h.copy_from_slice(&hm);
@@ -694,46 +709,16 @@ mod tests {
     /// `ASPERITY_BLOCK_MIN` explicitly); measured agreement 10⁻⁹.
     #[test]
     fn the_whole_load_row_is_the_derivative_of_the_whole_load() {
-        let n = 41;
-        let b = 1.15e-3;
-        let e = 1.115e11;
-        let x: Vec<f64> = (0..n)
-            .map(|i| -0.5 * b + b * i as f64 / (n - 1) as f64)
-            .collect();
+        let (x, mut c, hm) = mixed_film(0.25e-6);
+        let (n, b) = (x.len(), 1.15e-3);
         let mut wgt = vec![0.0; n];
         for i in 0..n - 1 {
             let d = x[i + 1] - x[i];
             wgt[i] += 0.5 * d;
             wgt[i + 1] += 0.5 * d;
         }
-        let asp = AsperityModel {
-            sigma_m: 0.4e-6,
-            xi_kappa_sigma: 0.04,
-            sigma_over_kappa: 0.0854,
-            composite_modulus_pa: e,
-            functions: GtFunctions::Polynomial,
-        }
-        .prepared();
-        let mut c = Coupling::new(ElasticFilm::new(&x, n / 2, e, Some(asp)));
-        c.blend = 1.0;
-        let pa = 101_325.0;
-        let rheology = Lubricant::seed_table1().at_temperature(383.15);
-        let hm: Vec<f64> = x
-            .iter()
-            .map(|&v| 0.25e-6 + 8e-6 * (2.0 * v / b).powi(2))
-            .collect();
-        let prob = FilmProblem {
-            h_m: &hm,
-            squeeze_m_s: 0.0,
-            dsqueeze_dshift_1_s: 0.0,
-            sliding_m_s: 1.0,
-            p_top_pa: pa,
-            p_bot_pa: pa,
-            p_cav_pa: pa,
-            rheology,
-            piezo: false,
-            rheology_iterations: 0,
-        };
+        let prob = ambient_problem(&hm);
+        let pa = prob.p_top_pa;
         let p: Vec<f64> = x
             .iter()
             .map(|&v| pa + 5e6 * (1.0 - (2.0 * v / b).powi(2)).max(0.0))
